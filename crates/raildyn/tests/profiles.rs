@@ -279,6 +279,10 @@ fn profile_search_reproduces_the_exact_two_arc_contact() {
         worst.0, worst.1
     );
     assert!(worst.0 < 1e-6 && worst.1 < 1e-5, "{worst:?}");
+    // Measured 1.3e-12 m / 4.1e-12 rad since the minimum is found on the gap's slope (Newton);
+    // the search on the gap's value stalled at its round-off (1.1e-8 m). Held at 1e-9 so that a
+    // return to that floor is caught.
+    assert!(worst.0 < 1e-9 && worst.1 < 1e-9, "{worst:?}");
 
     // The tabulated geometry between its nodes (0.5 mm apart) against the exact solution.
     let ys: Vec<f64> = (-16..=16).map(|i| i as f64 * 5e-4).collect();

@@ -7,7 +7,9 @@
 //! circle toward the field side, z up, `r = r0 − z_w(S)`) has its tape circle at `±e_w` from the
 //! wheelset centre (`e_w = back_to_back/2 + 70 mm`). For a shift y and roll ψ the vertical gap of
 //! each wheel over its rail is minimised over S; the centre height makes the smaller of the two
-//! gaps zero and ψ makes them equal (bisection: the left gap grows with ψ, the right one falls).
+//! gaps zero and ψ makes them equal (a bracketed root: the left gap grows with ψ, the right one
+//! falls). Each wheel's contact is followed from iterate to iterate and from shift to shift, and
+//! checked by a scan of the whole wheel at the solved roll (docs/model.md §11).
 
 use super::{
     ContactCurvatures, ContactError, ContactGeometry, WheelContact, WheelsetContact, check_input,
@@ -16,10 +18,9 @@ use crate::numerics::spline::CubicSpline;
 use crate::profile::Profile;
 
 /// Spacing of the wheel points scanned for the smallest gap, m; the minimum is then refined
-/// between the neighbours of the best point by golden section on the splines. 0.2 mm: 4× the
+/// between the neighbours of the best point (Newton on the gap's slope). 0.2 mm: 4× the
 /// 0.05 mm spacing of the generated S1002 (the benchmark's `.prw` has 399 points, ≈0.3 mm
-/// apart), chosen for speed; the two-arc check (1.1e-8 m against the exact solution) passes
-/// with it as it did at 0.05 mm.
+/// apart), chosen for speed; two touches closer than ≈0.4 mm merge into one.
 const SCAN_STEP_M: f64 = 2e-4;
 
 /// Touches within this of the deepest one are separate contact points (two-point contact), m.
@@ -27,12 +28,95 @@ const SCAN_STEP_M: f64 = 2e-4;
 /// the deeper of two touches is an accident of the measurement.
 const TWO_POINT_M: f64 = 1e-6;
 
+/// Half-width of the first roll bracket around a guess of no particular quality (no roll), rad:
+/// 0.5 mrad, the roll of a 1.5 cm shift on the paper's two-arc pair (dψ/dy ≈ 0.03 rad/m).
+const COLD_BRACKET_RAD: f64 = 5e-4;
+
+/// Half-width of the first roll bracket around a roll extrapolated from the two previous shifts
+/// of a table, rad: 20 µrad, above the extrapolation's error on a tread (a 0.05–0.1 mm step,
+/// `ψ'' Δy²` < 1e-7 rad) and widened fourfold where the roll turns faster (flange contact).
+const WARM_BRACKET_RAD: f64 = 2e-5;
+
 /// One wheel's contact at a solved position.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Touch {
     s_wheel: f64,
     gap: f64,
     two_point: bool,
+    /// Index of the deepest wheel sample.
+    sample: usize,
+}
+
+/// A solved rigid contact: roll ψ (rad), centre height (m) and both wheels' touches.
+#[derive(Debug, Clone, Copy)]
+struct Solved {
+    psi: f64,
+    z: f64,
+    left: Touch,
+    right: Touch,
+}
+
+impl Solved {
+    fn new(psi: f64, left: Touch, right: Touch) -> Self {
+        Self {
+            psi,
+            z: -left.gap.min(right.gap),
+            left,
+            right,
+        }
+    }
+}
+
+/// The root of the gap difference `diff(ψ)` (left gap minus right gap, increasing in ψ), rad:
+/// bracketed from ±`width` around `guess`, widened fourfold until the sign changes (up to
+/// ±0.4 rad), then Illinois (regula falsi with halving of the stale end): the difference is
+/// nearly linear in ψ, so a few steps suffice, and bracketed, it cannot run away at a jump.
+fn roll_root(guess: f64, width: f64, mut diff: impl FnMut(f64) -> Option<f64>) -> Option<f64> {
+    let mut w = width;
+    let (mut a, mut b, mut fa, mut fb) = loop {
+        let (fa, fb) = (diff(guess - w), diff(guess + w));
+        if let (Some(fa), Some(fb)) = (fa, fb) {
+            if fa.signum() != fb.signum() {
+                break (guess - w, guess + w, fa, fb);
+            }
+        }
+        w *= 4.0;
+        if w > 0.4 {
+            return None;
+        }
+    };
+    let mut side = 0i8;
+    for _ in 0..100 {
+        let m = if fb != fa {
+            b - fb * (b - a) / (fb - fa)
+        } else {
+            0.5 * (a + b)
+        };
+        let m = if m > a && m < b { m } else { 0.5 * (a + b) };
+        let fm = diff(m)?;
+        if fm == 0.0 {
+            return Some(m);
+        }
+        if fm.signum() == fa.signum() {
+            a = m;
+            fa = fm;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = m;
+            fb = fm;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        if b - a < 1e-12 || fm.abs() < 1e-13 {
+            return Some(m);
+        }
+    }
+    Some(0.5 * (a + b))
 }
 
 /// One wheel on its rail, for [`ProfileWheelset::asymmetric`].
@@ -127,52 +211,126 @@ impl ProfileWheelset {
 
     /// Gap of wheel `sigma` (+1 left, −1 right) over its rail, without the centre height, at the
     /// body-frame wheel coordinate S.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
     fn gap_at(&self, sigma: f64, y: f64, sp: f64, cp: f64, s: f64, zw: f64) -> Option<f64> {
         let side = self.side(sigma);
         let (by, bz) = (sigma * (self.e_w + s), -side.r0 + zw);
         let yt = y + by * cp - bz * sp;
         let zt = by * sp + bz * cp;
         let local = sigma * yt - side.y_rail;
-        let zr = side.rail.eval(local)?.0 - self.r_ref;
+        let zr = side.rail.height(local)? - self.r_ref;
         Some(zt - zr)
     }
 
-    /// Smallest gap of wheel `sigma` and where it is.
+    /// Gap at the k-th wheel sample (`f64::MAX` where the wheel point is not over the rail).
+    #[inline]
+    fn sample_gap(&self, sigma: f64, y: f64, sp: f64, cp: f64, k: usize) -> f64 {
+        let (s, zw) = self.side(sigma).samples[k];
+        self.gap_at(sigma, y, sp, cp, s, zw).unwrap_or(f64::MAX)
+    }
+
+    /// Every wheel sample's gap into `gaps`; the index of the deepest (the first of equals), or
+    /// `None` when it lies on the edge of where both profiles are defined (the true touch may
+    /// lie beyond a profile's end: refused rather than reported at the edge).
+    fn scan(&self, sigma: f64, y: f64, sp: f64, cp: f64, gaps: &mut Vec<f64>) -> Option<usize> {
+        let side = self.side(sigma);
+        let n = side.samples.len();
+        let mut best = (f64::MAX, 0usize);
+        gaps.clear();
+        gaps.resize(n, f64::MAX);
+        for (k, (g, &(s, zw))) in gaps.iter_mut().zip(&side.samples).enumerate() {
+            *g = self.gap_at(sigma, y, sp, cp, s, zw).unwrap_or(f64::MAX);
+            if *g < best.0 {
+                best = (*g, k);
+            }
+        }
+        let k = best.1;
+        let interior = best.0 != f64::MAX
+            && k > 0
+            && k + 1 < n
+            && gaps[k - 1] != f64::MAX
+            && gaps[k + 1] != f64::MAX;
+        interior.then_some(k)
+    }
+
+    /// The minimum between the neighbours of sample k: `(S*, gap*)`, the gap no deeper than the
+    /// sample's `g_k`. Newton on dg/dS = 0 from the sample, with the splines' derivatives (a root
+    /// of the slope is found to ~1e-13 m, where a search on the gap's value stalls at its
+    /// round-off, ~1e-8 m in close conformity); golden section where the gap is not convex or a
+    /// step leaves the neighbours' interval.
+    #[allow(clippy::too_many_arguments)]
+    fn refine(&self, sigma: f64, y: f64, sp: f64, cp: f64, k: usize, g_k: f64) -> (f64, f64) {
+        let side = self.side(sigma);
+        let (lo, hi) = (side.samples[k - 1].0, side.samples[k + 1].0);
+        let mut s = side.samples[k].0;
+        for _ in 0..12 {
+            let Some((g, g1, g2)) = self.gap_derivatives(sigma, y, sp, cp, s) else {
+                break;
+            };
+            if g2.is_nan() || g2 <= 0.0 {
+                break;
+            }
+            let next = s - g1 / g2;
+            if !(next > lo && next < hi) {
+                break;
+            }
+            let step = (next - s).abs();
+            s = next;
+            if step < 1e-13 {
+                return (s, g.min(g_k));
+            }
+        }
+        let mut f = |s: f64| {
+            side.wheel
+                .height(s)
+                .and_then(|zw| self.gap_at(sigma, y, sp, cp, s, zw))
+                .unwrap_or(f64::MAX)
+        };
+        let s_star = crate::numerics::golden::minimise(&mut f, lo, hi, 50);
+        (s_star, f(s_star).min(g_k))
+    }
+
+    /// The gap g and its first and second derivatives with respect to S at wheel point S.
+    /// With `(b_y, b_z) = (σ(e_w + S), −r0 + z_w(S))` in the wheelset frame, the track-frame point
+    /// `y_t = y + b_y cos ψ − b_z sin ψ`, `z_t = b_y sin ψ + b_z cos ψ`, the rail's local
+    /// `u = σ y_t − Y_r` and `g = z_t − z_r(u) + r_ref`:
+    /// `g' = z_t' − z_r'(u) u'`, `g'' = z_t'' − z_r''(u) u'² − z_r'(u) u''`, where
+    /// `u' = cos ψ − σ z_w' sin ψ`, `u'' = −σ z_w'' sin ψ`, `z_t' = σ sin ψ + z_w' cos ψ`,
+    /// `z_t'' = z_w'' cos ψ`.
+    fn gap_derivatives(
+        &self,
+        sigma: f64,
+        y: f64,
+        sp: f64,
+        cp: f64,
+        s: f64,
+    ) -> Option<(f64, f64, f64)> {
+        let side = self.side(sigma);
+        let (zw, zw1, zw2) = side.wheel.derivatives(s)?;
+        let (by, bz) = (sigma * (self.e_w + s), -side.r0 + zw);
+        let yt = y + by * cp - bz * sp;
+        let zt = by * sp + bz * cp;
+        let u = sigma * yt - side.y_rail;
+        let (zr, zr1, zr2) = side.rail.derivatives(u)?;
+        let du = cp - sigma * zw1 * sp;
+        let ddu = -sigma * zw2 * sp;
+        let dzt = sigma * sp + zw1 * cp;
+        let ddzt = zw2 * cp;
+        Some((
+            zt - (zr - self.r_ref),
+            dzt - zr1 * du,
+            ddzt - zr2 * du * du - zr1 * ddu,
+        ))
+    }
+
+    /// Smallest gap of wheel `sigma` and where it is, from a scan of the whole wheel.
     /// `gaps`: scratch for the scanned gaps, reused across calls.
     fn touch(&self, sigma: f64, y: f64, psi: f64, gaps: &mut Vec<f64>) -> Option<Touch> {
         let (sp, cp) = psi.sin_cos();
         let side = self.side(sigma);
-        let mut best = (f64::MAX, 0usize);
-        gaps.clear();
-        for (k, &(s, zw)) in side.samples.iter().enumerate() {
-            let g = self.gap_at(sigma, y, sp, cp, s, zw).unwrap_or(f64::MAX);
-            gaps.push(g);
-            if g < best.0 {
-                best = (g, k);
-            }
-        }
-        // A minimum on the edge of where both profiles are defined is not a contact: the true
-        // touch may lie beyond a profile's end. Refuse rather than report the edge.
-        let k = best.1;
-        if best.0 == f64::MAX
-            || k == 0
-            || k + 1 == gaps.len()
-            || gaps[k - 1] == f64::MAX
-            || gaps[k + 1] == f64::MAX
-        {
-            return None;
-        }
-        // Refine the minimum between the neighbouring samples (golden section on the spline).
-        let lo = side.samples[best.1.saturating_sub(1)].0;
-        let hi = side.samples[(best.1 + 1).min(side.samples.len() - 1)].0;
-        let f = |s: f64| {
-            side.wheel
-                .eval(s)
-                .and_then(|e| self.gap_at(sigma, y, sp, cp, s, e.0))
-                .unwrap_or(f64::MAX)
-        };
-        let s_star = crate::numerics::golden::minimise(f, lo, hi, 50);
-        let g_star = f(s_star).min(best.0);
+        let k = self.scan(sigma, y, sp, cp, gaps)?;
+        let (s_star, g_star) = self.refine(sigma, y, sp, cp, k, gaps[k]);
         // Other local minima as deep (within the tolerance) and away from this one: two points.
         let two_point = (1..gaps.len().saturating_sub(1)).any(|k| {
             gaps[k] <= gaps[k - 1]
@@ -184,81 +342,124 @@ impl ProfileWheelset {
             s_wheel: s_star,
             gap: g_star,
             two_point,
+            sample: k,
         })
     }
 
-    /// The rigid contact at shift y: roll solved on the gap difference, from no roll.
-    fn solve(&self, y: f64) -> Option<(f64, f64, Touch, Touch)> {
-        self.solve_from(y, 0.0)
+    /// The gap of the local minimum reached by walking downhill over the wheel samples from
+    /// `*k` (left at that minimum's sample): the branch of one contact point, followed while
+    /// the roll is iterated. Where the walk reaches the edge of the profiles' overlap, the
+    /// deepest touch of a whole-wheel scan instead (`gaps` its scratch); `None` if that too lies
+    /// on an edge.
+    fn touch_near(
+        &self,
+        sigma: f64,
+        y: f64,
+        psi: f64,
+        k: &mut usize,
+        gaps: &mut Vec<f64>,
+    ) -> Option<f64> {
+        let (sp, cp) = psi.sin_cos();
+        let n = self.side(sigma).samples.len();
+        let mut i = (*k).clamp(1, n.checked_sub(2)?);
+        let mut g = self.sample_gap(sigma, y, sp, cp, i);
+        let mut left = self.sample_gap(sigma, y, sp, cp, i - 1);
+        let mut right = self.sample_gap(sigma, y, sp, cp, i + 1);
+        // Strictly downhill, as the scan takes the first of equal gaps.
+        while left <= g && left != f64::MAX && i > 1 {
+            i -= 1;
+            (right, g) = (g, left);
+            left = self.sample_gap(sigma, y, sp, cp, i - 1);
+        }
+        while right < g && i + 2 < n {
+            i += 1;
+            (left, g) = (g, right);
+            right = self.sample_gap(sigma, y, sp, cp, i + 1);
+        }
+        if g == f64::MAX || left == f64::MAX || right == f64::MAX || left < g || right < g {
+            // The branch ran off the profiles' overlap at this roll: the whole wheel decides.
+            let t = self.touch(sigma, y, psi, gaps)?;
+            *k = t.sample;
+            return Some(t.gap);
+        }
+        *k = i;
+        Some(self.refine(sigma, y, sp, cp, i, g).1)
     }
 
-    /// The rigid contact at shift y with the roll searched around `guess` (rad). The gap
-    /// difference is monotone in ψ (the left gap grows, the right one falls), so its root is
-    /// unique and a warm start only saves iterations.
-    fn solve_from(&self, y: f64, guess: f64) -> Option<(f64, f64, Touch, Touch)> {
-        let mut gaps = Vec::with_capacity(self.left.samples.len().max(self.right.samples.len()));
-        let mut diff = |psi: f64| -> Option<f64> {
-            Some(self.touch(1.0, y, psi, &mut gaps)?.gap - self.touch(-1.0, y, psi, &mut gaps)?.gap)
-        };
-        // Bracket the roll: from ±0.5 mrad around the guess, widened until the gap difference
-        // changes sign (up to ±0.4 rad).
-        let mut w = 5e-4;
-        let (mut a, mut b, mut fa, mut fb) = loop {
-            let (fa, fb) = (diff(guess - w), diff(guess + w));
-            if let (Some(fa), Some(fb)) = (fa, fb) {
-                if fa.signum() != fb.signum() {
-                    break (guess - w, guess + w, fa, fb);
-                }
+    /// The rigid contact at shift y: roll solved on the gap difference, from no roll.
+    fn solve(&self, y: f64) -> Option<Solved> {
+        let mut gaps = Vec::new();
+        self.solve_from(y, 0.0, None, &mut gaps)
+    }
+
+    /// The rigid contact at shift y with the roll searched around `guess` (rad), each wheel's
+    /// contact followed from `hint` (sample indices, left and right; from a scan at the guess
+    /// when `None`). The gap difference is monotone in ψ (the left gap grows, the right one
+    /// falls), so its root is unique and guess and hint only save work: the contact found is
+    /// checked by a scan of both whole wheels at the solved roll, and solved again from that
+    /// scan's contacts when a deeper touch has appeared elsewhere (a jump of the contact
+    /// point); after three such rounds, the roll is solved with a whole-wheel scan at every
+    /// step, as at first principles.
+    fn solve_from(
+        &self,
+        y: f64,
+        guess: f64,
+        hint: Option<(usize, usize)>,
+        gaps: &mut Vec<f64>,
+    ) -> Option<Solved> {
+        let mut start = match hint {
+            Some(h) => h,
+            None => {
+                let (sp, cp) = guess.sin_cos();
+                (
+                    self.scan(1.0, y, sp, cp, gaps)?,
+                    self.scan(-1.0, y, sp, cp, gaps)?,
+                )
             }
-            w *= 4.0;
-            if w > 0.4 {
-                return None;
-            }
         };
-        // Illinois (regula falsi with halving of the stale end): the gap difference is nearly
-        // linear in ψ, so a few steps suffice; bracketed, so it cannot run away at a jump.
-        let mut side = 0i8;
-        for _ in 0..100 {
-            let m = if fb != fa {
-                b - fb * (b - a) / (fb - fa)
-            } else {
-                0.5 * (a + b)
+        let mut psi_guess = guess;
+        let mut width = if hint.is_some() {
+            WARM_BRACKET_RAD
+        } else {
+            COLD_BRACKET_RAD
+        };
+        for _ in 0..3 {
+            let (mut kl, mut kr) = start;
+            let Some(psi) = roll_root(psi_guess, width, |psi| {
+                Some(
+                    self.touch_near(1.0, y, psi, &mut kl, gaps)?
+                        - self.touch_near(-1.0, y, psi, &mut kr, gaps)?,
+                )
+            }) else {
+                break;
             };
-            let m = if m > a && m < b { m } else { 0.5 * (a + b) };
-            let fm = diff(m)?;
-            if fm == 0.0 {
-                a = m;
-                b = m;
-                break;
+            let (l, r) = (
+                self.touch(1.0, y, psi, gaps)?,
+                self.touch(-1.0, y, psi, gaps)?,
+            );
+            // The followed branches at the solved roll, against the scan's deepest samples.
+            let followed = self.touch_near(1.0, y, psi, &mut kl, gaps).is_some()
+                && self.touch_near(-1.0, y, psi, &mut kr, gaps).is_some();
+            if followed && (kl, kr) == (l.sample, r.sample) {
+                return Some(Solved::new(psi, l, r));
             }
-            if fm.signum() == fa.signum() {
-                a = m;
-                fa = fm;
-                if side == -1 {
-                    fb *= 0.5;
-                }
-                side = -1;
-            } else {
-                b = m;
-                fb = fm;
-                if side == 1 {
-                    fa *= 0.5;
-                }
-                side = 1;
-            }
-            if b - a < 1e-12 || fm.abs() < 1e-13 {
-                let psi = m;
-                a = psi;
-                b = psi;
-                break;
-            }
+            start = (l.sample, r.sample);
+            psi_guess = psi;
+            width = WARM_BRACKET_RAD;
         }
-        let psi = 0.5 * (a + b);
+        self.solve_exhaustive(y, guess, gaps)
+    }
+
+    /// The rigid contact at shift y with a scan of both whole wheels at every step of the roll.
+    fn solve_exhaustive(&self, y: f64, guess: f64, gaps: &mut Vec<f64>) -> Option<Solved> {
+        let psi = roll_root(guess, COLD_BRACKET_RAD, |psi| {
+            Some(self.touch(1.0, y, psi, gaps)?.gap - self.touch(-1.0, y, psi, gaps)?.gap)
+        })?;
         let (l, r) = (
-            self.touch(1.0, y, psi, &mut gaps)?,
-            self.touch(-1.0, y, psi, &mut gaps)?,
+            self.touch(1.0, y, psi, gaps)?,
+            self.touch(-1.0, y, psi, gaps)?,
         );
-        Some((psi, -l.gap.min(r.gap), l, r))
+        Some(Solved::new(psi, l, r))
     }
 
     fn wheel_contact(
@@ -299,7 +500,12 @@ impl ProfileWheelset {
     /// and the two-point flags besides the contact. `None` where the profiles do not touch inside
     /// their ranges.
     pub fn row(&self, y: f64) -> Option<ProfileRow> {
-        let (psi, z, l, r) = self.solve(y)?;
+        let Solved {
+            psi,
+            z,
+            left: l,
+            right: r,
+        } = self.solve(y)?;
         let side = |t: &Touch, sigma: f64| -> Option<ProfileWheelRow> {
             let (contact, two_point) = self.wheel_contact(t, sigma, y, psi)?;
             let (sp, cp) = psi.sin_cos();
@@ -330,21 +536,46 @@ impl ProfileWheelset {
     /// [`ProfileWheelset::contact_at`] with the roll searched around `guess` (rad): the same
     /// result, faster when the guess is close (a neighbouring shift's roll).
     pub fn contact_from(&self, y: f64, guess: f64) -> Option<(WheelsetContact, bool, bool)> {
-        let (psi, z, l, r) = self.solve_from(y, guess)?;
+        let mut gaps = Vec::new();
+        self.contact_tracked(y, guess, None, &mut gaps)
+            .map(|(c, _)| c)
+    }
+
+    /// [`ProfileWheelset::contact_from`] with the contacts followed from `hint` (the previous
+    /// shift's deepest wheel samples); returns this shift's for the next.
+    fn contact_tracked(
+        &self,
+        y: f64,
+        guess: f64,
+        hint: Option<(usize, usize)>,
+        gaps: &mut Vec<f64>,
+    ) -> Option<(ContactWithFlags, (usize, usize))> {
+        let Solved {
+            psi,
+            z,
+            left: l,
+            right: r,
+        } = self.solve_from(y, guess, hint, gaps)?;
         let (left, tl) = self.wheel_contact(&l, 1.0, y, psi)?;
         let (right, tr) = self.wheel_contact(&r, -1.0, y, psi)?;
         Some((
-            WheelsetContact {
-                roll_rad: psi,
-                centre_height_m: z,
-                left,
-                right,
-            },
-            tl,
-            tr,
+            (
+                WheelsetContact {
+                    roll_rad: psi,
+                    centre_height_m: z,
+                    left,
+                    right,
+                },
+                tl,
+                tr,
+            ),
+            (l.sample, r.sample),
         ))
     }
 }
+
+/// A contact with its two-point flags (left, right).
+type ContactWithFlags = (WheelsetContact, bool, bool);
 
 /// One wheel's contact in a [`ProfileRow`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -411,9 +642,22 @@ impl ContactTable {
     pub fn new(wheelset: &ProfileWheelset, ys: &[f64]) -> Result<Self, ContactError> {
         let mut rows: Vec<[f64; COLUMNS]> = Vec::with_capacity(ys.len());
         let mut two_point = Vec::with_capacity(ys.len());
-        let mut guess = 0.0;
+        // The roll extrapolated linearly from the two previous shifts (from the last one after
+        // the first, from none before it).
+        let mut previous: [Option<(f64, f64)>; 2] = [None, None];
+        let mut hint = None;
+        let mut gaps = Vec::new();
         for &y in ys {
-            let (c, tl, tr) = wheelset.contact_from(y, guess).ok_or(ContactError::OutsideDomain {
+            let guess = match previous {
+                [Some((y1, p1)), Some((y0, p0))] if y1 != y0 => {
+                    p1 + (p1 - p0) * (y - y1) / (y1 - y0)
+                }
+                [Some((_, p1)), _] => p1,
+                _ => 0.0,
+            };
+            let ((c, tl, tr), samples) = wheelset
+                .contact_tracked(y, guess, hint, &mut gaps)
+                .ok_or(ContactError::OutsideDomain {
                 y_m: y,
                 yaw_rad: 0.0,
                 reason: "no contact inside both profiles' ranges at this shift (the profiles do not \
@@ -445,7 +689,8 @@ impl ContactTable {
                 kr.rail_lateral_per_m,
                 0.0,
             ]);
-            guess = c.roll_rad;
+            previous = [Some((y, c.roll_rad)), previous[0]];
+            hint = Some(samples);
             two_point.push((tl, tr));
         }
         let columns = (0..COLUMNS)
@@ -540,5 +785,49 @@ impl ContactGeometry for ContactTable {
 
     fn name(&self) -> &'static str {
         "profiles"
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::profile::track::{centred_offset, s1002_profile, uic60_profile};
+    fn s1002_on_60e1(beta: f64) -> ProfileWheelset {
+        let rail = uic60_profile(beta).unwrap();
+        let off = centred_offset(&rail, 1.435, 1.360).unwrap();
+        ProfileWheelset::new(s1002_profile().unwrap(), rail, 0.45, 1.360, off)
+    }
+
+    /// The followed search (contacts walked from a hint, checked by a whole-wheel scan) finds
+    /// what the exhaustive one finds (a whole-wheel scan at every roll iterate), at every shift
+    /// of the default table, with and without hints, including across the jumps of S1002 on
+    /// 60E1 (1:40: 0.2, 5.0, 6.3 mm; 1:20, 1:∞ their own).
+    #[test]
+    fn followed_search_agrees_with_the_exhaustive_one() {
+        for beta in [1.0f64 / 40.0, 1.0 / 20.0, 0.0] {
+            let ws = s1002_on_60e1(beta.atan());
+            let mut gaps = Vec::new();
+            let (mut guess, mut hint) = (0.0, None);
+            let mut worst = [0.0f64; 3];
+            for i in -200..=200 {
+                let y = i as f64 * 5e-5;
+                let full = ws.solve_exhaustive(y, 0.0, &mut gaps).unwrap();
+                let cold = ws.solve_from(y, 0.0, None, &mut gaps).unwrap();
+                let warm = ws.solve_from(y, guess, hint, &mut gaps).unwrap();
+                for got in [cold, warm] {
+                    worst[0] = worst[0].max((got.psi - full.psi).abs());
+                    worst[1] = worst[1].max((got.left.s_wheel - full.left.s_wheel).abs());
+                    worst[2] = worst[2].max((got.right.s_wheel - full.right.s_wheel).abs());
+                }
+                (guess, hint) = (warm.psi, Some((warm.left.sample, warm.right.sample)));
+            }
+            // Measured: ψ within 5e-13 rad (the roll root's tolerance), S within 1.6e-8 m (the
+            // round-off floor of the gap minimisation in close conformity). Asserted at a tenth
+            // of the acceptance of the two-arc check (1e-6 m, 1e-5 rad).
+            assert!(
+                worst[0] < 1e-6 && worst[1] < 1e-7 && worst[2] < 1e-7,
+                "β {beta}: {worst:?}"
+            );
+        }
     }
 }

@@ -5,9 +5,17 @@
 #[derive(Debug, Clone, PartialEq)]
 pub struct CubicSpline {
     x: Vec<f64>,
-    y: Vec<f64>,
-    /// Second derivatives at the knots.
-    m: Vec<f64>,
+    /// Per knot interval i, the cubic in `d = x − x_i`: `[y_i, b_i, c_i, e_i]` for
+    /// `y = y_i + b_i d + c_i d² + e_i d³`, from the knots' second derivatives `M_i` (natural
+    /// spline): `c_i = M_i/2`, `e_i = (M_{i+1} − M_i)/(6h)`, `b_i = (y_{i+1} − y_i)/h −
+    /// h(2M_i + M_{i+1})/6`. Horner's rule then costs three multiply-adds per value.
+    coef: Vec<[f64; 4]>,
+    /// `bucket[j]`: the knot interval holding `x_0 + j·w` (w the mean knot spacing), where the
+    /// search for an abscissa in bucket j starts; the interval is then a short walk away for
+    /// knots of about even spacing (profiles), instead of a binary search.
+    bucket: Vec<u32>,
+    /// `1/w`, 1/m.
+    inv_width: f64,
 }
 
 impl CubicSpline {
@@ -38,10 +46,31 @@ impl CubicSpline {
         for i in (1..n - 1).rev() {
             m[i] = d[i] - c[i] * m[i + 1];
         }
+        let last = n - 2;
+        let nb = 4 * (n - 1);
+        let inv_width = nb as f64 / (x[n - 1] - x[0]);
+        let bucket = (0..=nb)
+            .map(|j| {
+                let at = x[0] + j as f64 / inv_width;
+                (x.partition_point(|&v| v <= at).clamp(1, last + 1) - 1) as u32
+            })
+            .collect();
+        let coef = (0..=last)
+            .map(|i| {
+                let h = x[i + 1] - x[i];
+                [
+                    y[i],
+                    (y[i + 1] - y[i]) / h - h * (2.0 * m[i] + m[i + 1]) / 6.0,
+                    m[i] / 2.0,
+                    (m[i + 1] - m[i]) / (6.0 * h),
+                ]
+            })
+            .collect();
         Some(Self {
             x: x.to_vec(),
-            y: y.to_vec(),
-            m,
+            coef,
+            bucket,
+            inv_width,
         })
     }
 
@@ -51,27 +80,55 @@ impl CubicSpline {
     }
 
     /// `(y, y', y'')` at `x`; `None` outside the knots.
+    #[inline]
     pub fn eval(&self, x: f64) -> Option<(f64, f64, f64)> {
-        let (a, b) = self.range();
-        if !(x >= a && x <= b) {
+        let i = self.locate(x)?;
+        Some(self.eval_in(i, x))
+    }
+
+    /// The value alone, the number [`CubicSpline::eval`] gives.
+    #[inline]
+    pub fn value(&self, x: f64) -> Option<f64> {
+        let i = self.locate(x)?;
+        let [a, b, c, e] = self.coef[i];
+        let d = x - self.x[i];
+        Some(a + d * (b + d * (c + d * e)))
+    }
+
+    /// The knot interval i of x: `x_i ≤ x < x_{i+1}`, or an end interval at the ends.
+    #[inline]
+    fn locate(&self, x: f64) -> Option<usize> {
+        if !self.covers(x) {
             return None;
         }
-        let i = self
-            .x
-            .partition_point(|&v| v <= x)
-            .clamp(1, self.x.len() - 1)
-            - 1;
-        let h = self.x[i + 1] - self.x[i];
-        let (t, u) = ((self.x[i + 1] - x) / h, (x - self.x[i]) / h);
-        let (m0, m1) = (self.m[i], self.m[i + 1]);
-        let (y0, y1) = (self.y[i], self.y[i + 1]);
-        let v = m0 * t * t * t * h * h / 6.0
-            + m1 * u * u * u * h * h / 6.0
-            + (y0 - m0 * h * h / 6.0) * t
-            + (y1 - m1 * h * h / 6.0) * u;
-        let d1 = -m0 * t * t * h / 2.0 + m1 * u * u * h / 2.0 + (y1 - y0) / h - (m1 - m0) * h / 6.0;
-        let d2 = m0 * t + m1 * u;
-        Some((v, d1, d2))
+        let last = self.x.len() - 2;
+        let j = (((x - self.x[0]) * self.inv_width) as usize).min(self.bucket.len() - 1);
+        let mut i = self.bucket[j] as usize;
+        while i < last && self.x[i + 1] <= x {
+            i += 1;
+        }
+        while i > 0 && self.x[i] > x {
+            i -= 1;
+        }
+        Some(i)
+    }
+
+    #[inline]
+    fn covers(&self, x: f64) -> bool {
+        let (a, b) = self.range();
+        x >= a && x <= b
+    }
+
+    /// The cubic of knot interval `i` (`x_i ≤ x ≤ x_{i+1}`, or the end interval) at x.
+    #[inline]
+    fn eval_in(&self, i: usize, x: f64) -> (f64, f64, f64) {
+        let [a, b, c, e] = self.coef[i];
+        let d = x - self.x[i];
+        (
+            a + d * (b + d * (c + d * e)),
+            b + d * (2.0 * c + 3.0 * d * e),
+            2.0 * c + 6.0 * d * e,
+        )
     }
 }
 
@@ -97,6 +154,25 @@ mod tests {
             assert!((kappa * r - 1.0).abs() < 1e-3, "{y}: {kappa}");
         }
         assert!(s.eval(0.05).is_none());
+        assert!(s.eval(f64::NAN).is_none());
+    }
+
+    #[test]
+    fn finds_the_interval_of_uneven_knots() {
+        // Knots clustered at one end (x = (i/n)³): every abscissa, at knots and between them,
+        // lands in the interval a binary search gives, so values are those of that cubic.
+        let xs: Vec<f64> = (0..=40).map(|i| (i as f64 / 40.0).powi(3)).collect();
+        let ys: Vec<f64> = xs.iter().map(|x| (3.0 * x).sin()).collect();
+        let s = CubicSpline::new(&xs, &ys).unwrap();
+        for k in 0..=4000 {
+            let x = k as f64 / 4000.0;
+            let i = xs.partition_point(|&v| v <= x).clamp(1, xs.len() - 1) - 1;
+            assert_eq!(s.locate(x), Some(i), "{x}");
+            assert_eq!(s.value(x), s.eval(x).map(|e| e.0));
+        }
+        for &x in &xs {
+            assert!(s.eval(x).is_some());
+        }
         assert!(CubicSpline::new(&[0.0, 1.0, 1.0], &[0.0; 3]).is_none());
     }
 }

@@ -93,4 +93,15 @@ impl Profile {
             .eval(y)
             .map(|(z, d1, d2)| (z, d1, d2 / (1.0 + d1 * d1).powf(1.5)))
     }
+
+    /// z alone at y: the value [`Profile::eval`] gives, without the curvature.
+    pub fn height(&self, y: f64) -> Option<f64> {
+        self.spline.value(y)
+    }
+
+    /// `(z, dz/dy, d²z/dy²)` at y (the spline's own derivatives, not the curvature of
+    /// [`Profile::eval`]).
+    pub fn derivatives(&self, y: f64) -> Option<(f64, f64, f64)> {
+        self.spline.eval(y)
+    }
 }
