@@ -86,8 +86,14 @@ impl Table {
         }
     }
 
-    /// Appends a row.
-    pub fn row(&mut self, cells: Vec<String>) {
+    /// Appends a row. A cell that rounds to a negative zero ("-0.0000") is shown unsigned.
+    pub fn row(&mut self, mut cells: Vec<String>) {
+        for c in &mut cells {
+            if c.len() > 1 && c.starts_with('-') && c[1..].chars().all(|ch| ch == '0' || ch == '.')
+            {
+                c.remove(0);
+            }
+        }
         self.rows.push(cells);
     }
 
@@ -111,5 +117,18 @@ impl Table {
             s.push('\n');
         }
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Table;
+
+    #[test]
+    fn negative_zero_cells_lose_their_sign() {
+        let mut t = Table::new(&["a", "b", "c"]);
+        t.row(vec!["-0.0000".into(), "-0.0001".into(), "-".into()]);
+        let r = t.render();
+        assert!(!r.contains("-0.0000") && r.contains("-0.0001"), "{r}");
     }
 }

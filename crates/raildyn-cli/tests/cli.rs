@@ -769,7 +769,7 @@ fn contact_on_profiles_finds_the_flange_and_names_bad_files() {
     let rows = v["rows"].as_array().unwrap();
     let at = |i: usize, k: &str| rows[i][k].as_f64().unwrap();
     // Δr is odd in y for a symmetric pair, to the contact search's tolerance (the touch point
-    // on nearly conformal treads is located to ~1e-8 m; 0.1 µm here).
+    // is located to ~1e-12 m by Newton on the gap's slope; 0.1 µm here).
     assert!(at(8, "delta_r_m").abs() < 1e-7);
     assert!((at(1, "delta_r_m") + at(15, "delta_r_m")).abs() < 1e-7);
     // At y = 8 mm the left wheel runs on its flange: S1002's steepest part, section E, has slope

@@ -346,6 +346,52 @@ fn s1002_on_60e1_table_reports_its_contact_jumps() {
     // And the table refuses a shift beyond its range instead of extrapolating.
     use raildyn::contact::ContactGeometry;
     assert!(table.evaluate(0.0125, 0.0).is_err());
+
+    // Each jump is located to 1 µm, and the table steps there instead of interpolating across:
+    // 0.2 µm and 30 µm on either side of the tread jumps (0.23 and 5.0 mm) the table gives the
+    // rows computed directly at those shifts to 3e-8 m (measured); a table smeared across the
+    // jump would be off by the jump itself (0.5–10 mm of radius). At the flange root (6.27 mm)
+    // the contact slides over S1002's 70° flank in a cascade of nearly equal touches: the
+    // rows 0.05 mm apart there (plus those the jump location adds) interpolate it to 2.7e-5 m
+    // in radius and 3.3e-3 rad in angle (measured).
+    let ws = cfg.profile_wheelset().unwrap();
+    let (mut tread, mut flange_root) = ((0.0f64, 0.0f64), (0.0f64, 0.0f64));
+    for j in jumps {
+        assert!(j.y_to_m - j.y_from_m <= 1e-6 + 1e-12, "{j:?}");
+        assert!((j.position_to_m - j.position_from_m).abs() > 1e-4, "{j:?}");
+        for y in [
+            j.y_from_m - 2e-7,
+            j.y_to_m + 2e-7,
+            j.y_from_m - 3e-5,
+            j.y_to_m + 3e-5,
+        ] {
+            let (t, d) = (table.evaluate(y, 0.0).unwrap(), ws.row(y).unwrap());
+            let worst = if j.y_from_m.abs() < 6e-3 {
+                &mut tread
+            } else {
+                &mut flange_root
+            };
+            for (a, b) in [(t.left, d.left.contact), (t.right, d.right.contact)] {
+                worst.0 = worst.0.max((a.rolling_radius_m - b.rolling_radius_m).abs());
+                worst.1 = worst
+                    .1
+                    .max((a.contact_angle_rad - b.contact_angle_rad).abs());
+            }
+        }
+    }
+    println!(
+        "table at the tread jumps: radius within {:.1e} m, angle {:.1e} rad",
+        tread.0, tread.1
+    );
+    println!(
+        "at the flange root: radius within {:.1e} m, angle {:.1e} rad",
+        flange_root.0, flange_root.1
+    );
+    assert!(tread.0 < 1e-7 && tread.1 < 1e-5, "{tread:?}");
+    assert!(
+        flange_root.0 < 1e-4 && flange_root.1 < 2e-2,
+        "{flange_root:?}"
+    );
 }
 
 /// Valid files to mutate: the benchmark files when present, plus small built-in samples.

@@ -149,7 +149,8 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         yaw.is_finite() && yaw.abs() < 0.5,
         "must be a finite angle below 0.5 rad",
     )?;
-    // A profile table is built once (≈0.3 s) and used for the rows, the constants and the jumps.
+    // A profile table is built once (≈10 ms for the default 401 shifts) and used for the rows,
+    // the constants and the jumps.
     let profile_table = if cfg.contact.model == ContactModel::Profiles {
         Some(cfg.profile_table().map_err(contact_error)?)
     } else {
@@ -339,10 +340,9 @@ fn table(
                 .iter()
                 .map(|j| {
                     format!(
-                        "{} wheel at y {:.2}→{:.2} mm (contact {:.1}→{:.1} mm)",
+                        "{} wheel at y = {:.4} mm (contact {:.1}→{:.1} mm)",
                         j.wheel,
-                        j.y_from_m * 1e3,
-                        j.y_to_m * 1e3,
+                        0.5 * (j.y_from_m + j.y_to_m) * 1e3,
                         j.position_from_m * 1e3,
                         j.position_to_m * 1e3
                     )
@@ -350,8 +350,8 @@ fn table(
                 .collect();
             if !jumps.is_empty() {
                 s.push_str(&format!(
-                    "contact-point jumps (values between these shifts are interpolated across \
-                     the jump):\n  {}\n\n",
+                    "contact-point jumps (located to 1 µm; the tabulated \
+                     geometry steps there):\n  {}\n\n",
                     jumps.join("\n  ")
                 ));
             }

@@ -6,6 +6,8 @@ use super::load_config;
 use crate::UsageError;
 use crate::plot::{Chart, Series, png, svg};
 use raildyn::config::{StabilityModel, load_over};
+use raildyn::contact::ContactGeometry;
+use raildyn::contact::profile_wheelset::ContactTable;
 use raildyn::study::paper_curving::{CurvingFigure, PAPER_BETAS_DEG, paper_figures};
 use raildyn::study::paper_stability::{
     PAPER_CONICITIES, PAPER_LOADS_KG, StabilityCurve, TABLE1_BETA_RAD, TABLE1_VC_M_S,
@@ -728,32 +730,30 @@ fn profile_study(cfg: &raildyn::config::Config) -> anyhow::Result<ProfileStudy> 
     }
     let c = raildyn::config::load_over(cfg, &["track.rail_inclination_rad=\"1:40\"".into()])
         .map_err(|e| bad(&e.report(None)))?;
+    // The contact table with roll (201 shifts at 0.1 mm, its rows computed at the nodes, the
+    // jumps located between them).
     let ws = c.profile_wheelset().map_err(|e| bad(&e))?;
+    let ys: Vec<f64> = (-100..=100).map(|i| i as f64 * 1e-4).collect();
+    let table = ContactTable::new(&ws, &ys).map_err(|e| bad(&e))?;
     let (mut left, mut right) = (Vec::new(), Vec::new());
-    let mut jumps = Vec::new();
-    let mut last: Option<(f64, f64)> = None;
-    for i in -100..=100 {
-        let y = i as f64 * 1e-4;
-        let r = ws
-            .row(y)
-            .ok_or_else(|| bad(&format!("no contact at y = {:.1} mm", y * 1e3)))?;
-        let e = r.left.contact.lateral_position_m;
-        // The same criterion as ContactTable::jumps: the contact moves > 1 mm in one step.
-        if let Some((y0, e0)) = last {
-            if (e - e0).abs() > raildyn::contact::profile_wheelset::JUMP_M {
-                jumps.push(format!(
-                    "y {:.1}–{:.1} mm ({:.1} → {:.1} mm)",
-                    y0 * 1e3,
-                    y * 1e3,
-                    e0 * 1e3,
-                    e * 1e3
-                ));
-            }
-        }
-        last = Some((y, e));
-        left.push((y * 1e3, r.left.contact.contact_angle_rad));
-        right.push((y * 1e3, r.right.contact.contact_angle_rad));
+    for &y in &ys {
+        let r = table.evaluate(y, 0.0).map_err(|e| bad(&e))?;
+        left.push((y * 1e3, r.left.contact_angle_rad));
+        right.push((y * 1e3, r.right.contact_angle_rad));
     }
+    let jumps: Vec<String> = table
+        .jumps()
+        .iter()
+        .filter(|j| j.wheel == "left")
+        .map(|j| {
+            format!(
+                "y {:.3} mm ({:.1} → {:.1} mm)",
+                0.5 * (j.y_from_m + j.y_to_m) * 1e3,
+                j.position_from_m * 1e3,
+                j.position_to_m * 1e3
+            )
+        })
+        .collect();
     Ok(ProfileStudy {
         rows,
         angle_series: vec![

@@ -47,6 +47,34 @@ struct Touch {
     sample: usize,
 }
 
+/// The contacts of one wheel followed while the roll is iterated: the samples of up to four
+/// local minima of the gap (the previous contact, and touches found deeper by a check).
+#[derive(Debug, Clone, Copy)]
+struct Branches {
+    k: [usize; 4],
+    n: usize,
+}
+
+impl Branches {
+    fn one(k: usize) -> Self {
+        Self { k: [k; 4], n: 1 }
+    }
+
+    /// Follows sample k too (if new; when full, in place of the oldest after the first).
+    fn add(&mut self, k: usize) {
+        if self.k[..self.n].contains(&k) {
+            return;
+        }
+        if self.n < self.k.len() {
+            self.k[self.n] = k;
+            self.n += 1;
+        } else {
+            self.k.copy_within(2.., 1);
+            self.k[self.k.len() - 1] = k;
+        }
+    }
+}
+
 /// A solved rigid contact: roll ψ (rad), centre height (m) and both wheels' touches.
 #[derive(Debug, Clone, Copy)]
 struct Solved {
@@ -215,11 +243,12 @@ impl ProfileWheelset {
     #[inline]
     fn gap_at(&self, sigma: f64, y: f64, sp: f64, cp: f64, s: f64, zw: f64) -> Option<f64> {
         let side = self.side(sigma);
-        let (by, bz) = (sigma * (self.e_w + s), -side.r0 + zw);
-        let yt = y + by * cp - bz * sp;
-        let zt = by * sp + bz * cp;
-        let local = sigma * yt - side.y_rail;
-        let zr = side.rail.height(local)? - self.r_ref;
+        // (b_y, b_z) = (σ(e_w + S), z_w − r0) turned by ψ and shifted by y; the rail's local
+        // coordinate u = σ·y_t − Y_r, expanded (σ² = 1).
+        let (lateral, bz) = (self.e_w + s, zw - side.r0);
+        let u = (sigma * y - side.y_rail) + lateral * cp - sigma * bz * sp;
+        let zt = sigma * lateral * sp + bz * cp;
+        let zr = side.rail.height(u)? - self.r_ref;
         Some(zt - zr)
     }
 
@@ -230,7 +259,7 @@ impl ProfileWheelset {
         self.gap_at(sigma, y, sp, cp, s, zw).unwrap_or(f64::MAX)
     }
 
-    /// Every wheel sample's gap into `gaps`; the index of the deepest (the first of equals), or
+    /// Every wheel sample's gap into `gaps`; the index of the deepest (the last of equals), or
     /// `None` when it lies on the edge of where both profiles are defined (the true touch may
     /// lie beyond a profile's end: refused rather than reported at the edge).
     fn scan(&self, sigma: f64, y: f64, sp: f64, cp: f64, gaps: &mut Vec<f64>) -> Option<usize> {
@@ -239,9 +268,21 @@ impl ProfileWheelset {
         let mut best = (f64::MAX, 0usize);
         gaps.clear();
         gaps.resize(n, f64::MAX);
+        let (lo, hi) = side.rail.range();
+        let cy = sigma * y - side.y_rail;
         for (k, (g, &(s, zw))) in gaps.iter_mut().zip(&side.samples).enumerate() {
-            *g = self.gap_at(sigma, y, sp, cp, s, zw).unwrap_or(f64::MAX);
-            if *g < best.0 {
+            // gap_at, with the rail's range tested before its spline is touched.
+            let (lateral, bz) = (self.e_w + s, zw - side.r0);
+            let u = cy + lateral * cp - sigma * bz * sp;
+            if !(u >= lo && u <= hi) {
+                continue;
+            }
+            let Some(zr) = side.rail.height(u) else {
+                continue;
+            };
+            *g = sigma * lateral * sp + bz * cp - (zr - self.r_ref);
+            // The last of equal gaps, as a local minimum is defined.
+            if *g <= best.0 && *g != f64::MAX {
                 best = (*g, k);
             }
         }
@@ -254,16 +295,24 @@ impl ProfileWheelset {
         interior.then_some(k)
     }
 
-    /// The minimum between the neighbours of sample k: `(S*, gap*)`, the gap no deeper than the
-    /// sample's `g_k`. Newton on dg/dS = 0 from the sample, with the splines' derivatives (a root
+    /// The minimum between the neighbours of sample k (`g`: the gaps of samples k − 1, k, k + 1):
+    /// `(S*, gap*)`, the gap no deeper than the sample's. Newton on dg/dS = 0 from the sample, with the splines' derivatives (a root
     /// of the slope is found to ~1e-13 m, where a search on the gap's value stalls at its
     /// round-off, ~1e-8 m in close conformity); golden section where the gap is not convex or a
     /// step leaves the neighbours' interval.
     #[allow(clippy::too_many_arguments)]
-    fn refine(&self, sigma: f64, y: f64, sp: f64, cp: f64, k: usize, g_k: f64) -> (f64, f64) {
+    fn refine(&self, sigma: f64, y: f64, sp: f64, cp: f64, k: usize, g: [f64; 3]) -> (f64, f64) {
         let side = self.side(sigma);
+        let g_k = g[1];
         let (lo, hi) = (side.samples[k - 1].0, side.samples[k + 1].0);
-        let mut s = side.samples[k].0;
+        // From the vertex of the parabola through the three samples (the gap need not be convex
+        // at the middle sample itself; it is, near the minimum).
+        let mut s = {
+            let (x0, x1, x2) = (lo, side.samples[k].0, hi);
+            let (p, q) = ((x1 - x0) * (g[1] - g[2]), (x1 - x2) * (g[1] - g[0]));
+            let v = x1 - 0.5 * ((x1 - x0) * p - (x1 - x2) * q) / (p - q);
+            if v > lo && v < hi { v } else { x1 }
+        };
         for _ in 0..12 {
             let Some((g, g1, g2)) = self.gap_derivatives(sigma, y, sp, cp, s) else {
                 break;
@@ -287,7 +336,9 @@ impl ProfileWheelset {
                 .and_then(|zw| self.gap_at(sigma, y, sp, cp, s, zw))
                 .unwrap_or(f64::MAX)
         };
-        let s_star = crate::numerics::golden::minimise(&mut f, lo, hi, 50);
+        // 40 steps shrink the 0.4 mm bracket to 1.7e-12 m; a flat (non-convex) minimum is not
+        // located better than that by its gap's value anyway.
+        let s_star = crate::numerics::golden::minimise(&mut f, lo, hi, 40);
         (s_star, f(s_star).min(g_k))
     }
 
@@ -329,14 +380,31 @@ impl ProfileWheelset {
     fn touch(&self, sigma: f64, y: f64, psi: f64, gaps: &mut Vec<f64>) -> Option<Touch> {
         let (sp, cp) = psi.sin_cos();
         let side = self.side(sigma);
-        let k = self.scan(sigma, y, sp, cp, gaps)?;
-        let (s_star, g_star) = self.refine(sigma, y, sp, cp, k, gaps[k]);
-        // Other local minima as deep (within the tolerance) and away from this one: two points.
-        let two_point = (1..gaps.len().saturating_sub(1)).any(|k| {
+        let k0 = self.scan(sigma, y, sp, cp, gaps)?;
+        let local_minimum = |k: usize| {
             gaps[k] <= gaps[k - 1]
                 && gaps[k] < gaps[k + 1]
-                && (side.samples[k].0 - s_star).abs() > 1e-3
-                && gaps[k] - g_star <= TWO_POINT_M
+                && gaps[k - 1] != f64::MAX
+                && gaps[k + 1] != f64::MAX
+        };
+        // The deepest sample's minimum, or another local minimum whose refined gap is deeper
+        // (samples within the two-point tolerance of the deepest may hide a deeper minimum
+        // between them): the deepest touch, not the deepest sample.
+        let three = |j: usize| [gaps[j - 1], gaps[j], gaps[j + 1]];
+        let (mut k, (mut s_star, mut g_star)) = (k0, self.refine(sigma, y, sp, cp, k0, three(k0)));
+        for j in 1..gaps.len() - 1 {
+            if j != k0 && gaps[j] - gaps[k0] <= TWO_POINT_M && local_minimum(j) {
+                let (s, g) = self.refine(sigma, y, sp, cp, j, three(j));
+                if g < g_star || (g == g_star && j > k) {
+                    (k, s_star, g_star) = (j, s, g);
+                }
+            }
+        }
+        // Other local minima as deep (within the tolerance) and away from this one: two points.
+        let two_point = (1..gaps.len() - 1).any(|j| {
+            gaps[j] - g_star <= TWO_POINT_M
+                && local_minimum(j)
+                && (side.samples[j].0 - s_star).abs() > 1e-3
         });
         Some(Touch {
             s_wheel: s_star,
@@ -344,6 +412,28 @@ impl ProfileWheelset {
             two_point,
             sample: k,
         })
+    }
+
+    /// The deepest of the followed contacts of wheel `sigma`, each walked by
+    /// [`ProfileWheelset::touch_near`] from its own seed (the seeds stay: two walks that meet
+    /// at one roll may part at another), and its sample.
+    fn touch_branches(
+        &self,
+        sigma: f64,
+        y: f64,
+        psi: f64,
+        b: &Branches,
+        gaps: &mut Vec<f64>,
+    ) -> Option<(f64, usize)> {
+        let mut best = (f64::MAX, usize::MAX);
+        for &seed in &b.k[..b.n] {
+            let mut k = seed;
+            let g = self.touch_near(sigma, y, psi, &mut k, gaps)?;
+            if g < best.0 || (g == best.0 && k > best.1) {
+                best = (g, k);
+            }
+        }
+        Some(best)
     }
 
     /// The gap of the local minimum reached by walking downhill over the wheel samples from
@@ -365,70 +455,162 @@ impl ProfileWheelset {
         let mut g = self.sample_gap(sigma, y, sp, cp, i);
         let mut left = self.sample_gap(sigma, y, sp, cp, i - 1);
         let mut right = self.sample_gap(sigma, y, sp, cp, i + 1);
-        // Strictly downhill, as the scan takes the first of equal gaps.
-        while left <= g && left != f64::MAX && i > 1 {
+        // To a local minimum as `touch` defines one, `g_k ≤ g_{k−1}` and `g_k < g_{k+1}`: the
+        // last of equal gaps (flat stretches exist in conformal flange contact).
+        while left < g && i > 1 {
             i -= 1;
             (right, g) = (g, left);
             left = self.sample_gap(sigma, y, sp, cp, i - 1);
         }
-        while right < g && i + 2 < n {
+        while right <= g && right != f64::MAX && i + 2 < n {
             i += 1;
             (left, g) = (g, right);
             right = self.sample_gap(sigma, y, sp, cp, i + 1);
         }
-        if g == f64::MAX || left == f64::MAX || right == f64::MAX || left < g || right < g {
+        if g == f64::MAX || left == f64::MAX || right == f64::MAX || left < g || right <= g {
             // The branch ran off the profiles' overlap at this roll: the whole wheel decides.
             let t = self.touch(sigma, y, psi, gaps)?;
             *k = t.sample;
             return Some(t.gap);
         }
         *k = i;
-        Some(self.refine(sigma, y, sp, cp, i, g).1)
+        Some(self.refine(sigma, y, sp, cp, i, [left, g, right]).1)
+    }
+
+    /// Where wheel `sigma`'s contact jumps between two shifts `a` and `b` (each `(y, ψ, contact
+    /// samples)`): from the touch followed from `a`'s sample (A) to the one followed from `b`'s
+    /// (B). Bisection on which of the two is deeper at the roll solved with both followed (walks
+    /// only, no whole-wheel scan), to a bracket of [`JUMP_LOCATION_M`]: `(y0, k0, y1, k1)`, at y0
+    /// A is the deeper (walked to sample k0), at y1 B (k1). Where the two walks meet, one touch
+    /// has no minimum of its own there and the other one counts as the deeper. `None` when A is
+    /// not the deeper at `a` or B not at `b` (the caller then halves with whole-wheel checks).
+    #[allow(clippy::type_complexity)]
+    fn branch_crossing(
+        &self,
+        sigma: f64,
+        a: (f64, f64, (usize, usize)),
+        b: (f64, f64, (usize, usize)),
+        gaps: &mut Vec<f64>,
+    ) -> Option<(f64, usize, f64, usize)> {
+        let (mut left, mut right) = (Branches::one(a.2.0), Branches::one(a.2.1));
+        left.add(b.2.0);
+        right.add(b.2.1);
+        let (ka, kb) = if sigma > 0.0 {
+            (a.2.0, b.2.0)
+        } else {
+            (a.2.1, b.2.1)
+        };
+        // (gap of B minus gap of A where both have a minimum of their own, B is the deeper,
+        // roll, the deeper touch's sample) at shift y.
+        // The roll at a shift between two solved ones lies between their rolls (the roll is
+        // monotone in the shift): that is the first bracket.
+        let mut deeper =
+            |y: f64, (p0, p1): (f64, f64)| -> Option<(Option<f64>, bool, f64, usize)> {
+                let guess = 0.5 * (p0 + p1);
+                let width = (0.5 * (p1 - p0).abs()).max(1e-9);
+                let psi = roll_root(guess, width, |psi| {
+                    Some(
+                        self.touch_branches(1.0, y, psi, &left, gaps)?.0
+                            - self.touch_branches(-1.0, y, psi, &right, gaps)?.0,
+                    )
+                })?;
+                let (mut ia, mut ib) = (ka, kb);
+                let ga = self.touch_near(sigma, y, psi, &mut ia, gaps)?;
+                let gb = self.touch_near(sigma, y, psi, &mut ib, gaps)?;
+                if ia == ib {
+                    let b_own = ia.abs_diff(kb) < ia.abs_diff(ka);
+                    return Some((None, b_own, psi, ia));
+                }
+                Some(if gb < ga {
+                    (Some(gb - ga), true, psi, ib)
+                } else {
+                    (Some(gb - ga), false, psi, ia)
+                })
+            };
+        let (mut y0, mut y1) = (a.0, b.0);
+        let (mut h0, b_at_a, mut p0, mut k0) = deeper(y0, (a.1, a.1))?;
+        let (mut h1, b_at_b, mut p1, mut k1) = deeper(y1, (b.1, b.1))?;
+        if b_at_a || !b_at_b {
+            return None;
+        }
+        // Regula falsi with the Illinois halving where both ends have the difference, else
+        // bisection.
+        let mut side = 0i8;
+        while y1 - y0 > JUMP_LOCATION_M {
+            let m = match (h0, h1) {
+                (Some(f0), Some(f1)) if f0 != f1 => {
+                    let m = y1 - f1 * (y1 - y0) / (f1 - f0);
+                    if m > y0 && m < y1 { m } else { 0.5 * (y0 + y1) }
+                }
+                _ => 0.5 * (y0 + y1),
+            };
+            let (hm, b_deeper, pm, km) = deeper(m, (p0, p1))?;
+            if b_deeper {
+                (y1, h1, p1, k1) = (m, hm, pm, km);
+                if side == 1 {
+                    h0 = h0.map(|f| 0.5 * f);
+                }
+                side = 1;
+            } else {
+                (y0, h0, p0, k0) = (m, hm, pm, km);
+                if side == -1 {
+                    h1 = h1.map(|f| 0.5 * f);
+                }
+                side = -1;
+            }
+        }
+        Some((y0, k0, y1, k1))
     }
 
     /// The rigid contact at shift y: roll solved on the gap difference, from no roll.
     fn solve(&self, y: f64) -> Option<Solved> {
         let mut gaps = Vec::new();
-        self.solve_from(y, 0.0, None, &mut gaps)
+        self.solve_from(y, 0.0, &[], &mut gaps)
     }
 
     /// The rigid contact at shift y with the roll searched around `guess` (rad), each wheel's
-    /// contact followed from `hint` (sample indices, left and right; from a scan at the guess
-    /// when `None`). The gap difference is monotone in ψ (the left gap grows, the right one
-    /// falls), so its root is unique and guess and hint only save work: the contact found is
-    /// checked by a scan of both whole wheels at the solved roll, and solved again from that
-    /// scan's contacts when a deeper touch has appeared elsewhere (a jump of the contact
-    /// point); after three such rounds, the roll is solved with a whole-wheel scan at every
-    /// step, as at first principles.
+    /// contact followed from the samples of `hints` (pairs left, right: a neighbouring shift's
+    /// contacts; from a scan at the guess when empty). The gap difference is monotone in ψ (the
+    /// left gap grows, the right one falls), so its root is unique and guess and hints only save
+    /// work: the contact found is checked by a scan of both whole wheels at the solved roll, and
+    /// solved again, following that scan's contacts too, when a deeper touch has appeared
+    /// elsewhere (a jump of the contact point); after three such rounds, the roll is solved with
+    /// a whole-wheel scan at every step, as at first principles.
     fn solve_from(
         &self,
         y: f64,
         guess: f64,
-        hint: Option<(usize, usize)>,
+        hints: &[(usize, usize)],
         gaps: &mut Vec<f64>,
     ) -> Option<Solved> {
-        let mut start = match hint {
-            Some(h) => h,
-            None => {
+        let (mut left, mut right) = match hints {
+            [] => {
                 let (sp, cp) = guess.sin_cos();
                 (
-                    self.scan(1.0, y, sp, cp, gaps)?,
-                    self.scan(-1.0, y, sp, cp, gaps)?,
+                    Branches::one(self.scan(1.0, y, sp, cp, gaps)?),
+                    Branches::one(self.scan(-1.0, y, sp, cp, gaps)?),
                 )
+            }
+            [first, rest @ ..] => {
+                let (mut l, mut r) = (Branches::one(first.0), Branches::one(first.1));
+                for h in rest {
+                    l.add(h.0);
+                    r.add(h.1);
+                }
+                (l, r)
             }
         };
         let mut psi_guess = guess;
-        let mut width = if hint.is_some() {
+        let mut width = if !hints.is_empty() {
             WARM_BRACKET_RAD
         } else {
             COLD_BRACKET_RAD
         };
         for _ in 0..3 {
-            let (mut kl, mut kr) = start;
             let Some(psi) = roll_root(psi_guess, width, |psi| {
                 Some(
-                    self.touch_near(1.0, y, psi, &mut kl, gaps)?
-                        - self.touch_near(-1.0, y, psi, &mut kr, gaps)?,
+                    self.touch_branches(1.0, y, psi, &left, gaps)?.0
+                        - self.touch_branches(-1.0, y, psi, &right, gaps)?.0,
                 )
             }) else {
                 break;
@@ -437,13 +619,16 @@ impl ProfileWheelset {
                 self.touch(1.0, y, psi, gaps)?,
                 self.touch(-1.0, y, psi, gaps)?,
             );
-            // The followed branches at the solved roll, against the scan's deepest samples.
-            let followed = self.touch_near(1.0, y, psi, &mut kl, gaps).is_some()
-                && self.touch_near(-1.0, y, psi, &mut kr, gaps).is_some();
-            if followed && (kl, kr) == (l.sample, r.sample) {
+            // The followed contacts at the solved roll, against the whole-wheel scans'.
+            let kl = self.touch_branches(1.0, y, psi, &left, gaps).map(|t| t.1);
+            let kr = self.touch_branches(-1.0, y, psi, &right, gaps).map(|t| t.1);
+            if (kl, kr) == (Some(l.sample), Some(r.sample)) {
                 return Some(Solved::new(psi, l, r));
             }
-            start = (l.sample, r.sample);
+            // A deeper touch elsewhere: follow it too, so that the gap of each wheel is the
+            // least over its contacts and the root is that of the whole-wheel function.
+            left.add(l.sample);
+            right.add(r.sample);
             psi_guess = psi;
             width = WARM_BRACKET_RAD;
         }
@@ -537,17 +722,17 @@ impl ProfileWheelset {
     /// result, faster when the guess is close (a neighbouring shift's roll).
     pub fn contact_from(&self, y: f64, guess: f64) -> Option<(WheelsetContact, bool, bool)> {
         let mut gaps = Vec::new();
-        self.contact_tracked(y, guess, None, &mut gaps)
+        self.contact_tracked(y, guess, &[], &mut gaps)
             .map(|(c, _)| c)
     }
 
-    /// [`ProfileWheelset::contact_from`] with the contacts followed from `hint` (the previous
-    /// shift's deepest wheel samples); returns this shift's for the next.
+    /// [`ProfileWheelset::contact_from`] with the contacts followed from `hints` (neighbouring
+    /// shifts' contact samples); returns this shift's for the next.
     fn contact_tracked(
         &self,
         y: f64,
         guess: f64,
-        hint: Option<(usize, usize)>,
+        hints: &[(usize, usize)],
         gaps: &mut Vec<f64>,
     ) -> Option<(ContactWithFlags, (usize, usize))> {
         let Solved {
@@ -555,7 +740,7 @@ impl ProfileWheelset {
             z,
             left: l,
             right: r,
-        } = self.solve_from(y, guess, hint, gaps)?;
+        } = self.solve_from(y, guess, hints, gaps)?;
         let (left, tl) = self.wheel_contact(&l, 1.0, y, psi)?;
         let (right, tr) = self.wheel_contact(&r, -1.0, y, psi)?;
         Some((
@@ -606,30 +791,68 @@ pub struct ProfileRow {
     pub right: ProfileWheelRow,
 }
 
-/// A contact table over the shift, interpolated by cubic splines: a [`ContactGeometry`].
+/// A contact table over the shift: rows solved at the requested shifts, the jumps of the contact
+/// point between them located by bisection, and each stretch between two jumps interpolated by
+/// its own cubic splines. A [`ContactGeometry`] whose values step where the contact point jumps:
+/// nothing is interpolated across a jump.
 #[derive(Debug, Clone)]
 pub struct ContactTable {
     ys: Vec<f64>,
-    columns: Vec<CubicSpline>,
+    segments: Vec<Segment>,
     two_point: Vec<(bool, bool)>,
+    jumps: Vec<ContactJump>,
     z_centre: f64,
 }
 
-const COLUMNS: usize = 15;
+/// The table between two jumps (or a table end and a jump).
+#[derive(Debug, Clone)]
+struct Segment {
+    /// First and last shift, m.
+    lo: f64,
+    hi: f64,
+    /// One spline per column; a segment of one row holds that row.
+    columns: Result<Vec<CubicSpline>, [f64; COLUMNS]>,
+}
 
-/// A contact-point move between adjacent table shifts larger than this is a jump, m. On a tread
-/// the contact moves by `R/(R − R')` times the shift (≈2 for the paper's pair, up to ≈10 for
-/// close conformity), so 1 mm within one 0.05–0.1 mm step is not a roll-over.
-pub const JUMP_M: f64 = 1e-3;
+impl Segment {
+    fn value(&self, j: usize, y: f64) -> f64 {
+        match &self.columns {
+            Ok(c) => c[j]
+                .eval(y.clamp(self.lo, self.hi))
+                .map_or(f64::NAN, |v| v.0),
+            Err(row) => row[j],
+        }
+    }
+}
 
-/// A jump of one wheel's contact point between two adjacent tabulated shifts.
+const COLUMNS: usize = 14;
+
+/// Two table rows between which a contact point moves more than this many times the shift are
+/// examined for a jump. On a tread the contact moves by `R/(R − R')` times the shift (≈2 for the
+/// paper's pair, up to ≈10 for close conformity); faster, it is either a jump or a fast roll-over
+/// (seen up to ≈30 on the field side of S1002 on a vertical rail), which halving tells apart: a
+/// continuous move keeps its rate in the halves, a jump doubles it in the half that holds it.
+pub const JUMP_RATE: f64 = 10.0;
+
+/// The smallest move of a contact point that is reported as a jump, m: 0.1 mm across a bracket of
+/// [`JUMP_LOCATION_M`], a rate of 100, three times the fastest roll-over seen.
+pub const JUMP_M: f64 = 1e-4;
+
+/// A jump is located to a bracket of this width, m: 1 µm, a fiftieth of the default table step
+/// (0.05 mm) and a thousandth of the smallest EN 15302 amplitude (1 mm). Each halving of the
+/// bracket costs a roll solve; 0.1 µm would add three per jump for nothing a user of the table
+/// can see.
+pub const JUMP_LOCATION_M: f64 = 1e-6;
+
+/// A jump of one wheel's contact point, located between two shifts at most
+/// [`JUMP_LOCATION_M`] apart.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactJump {
     /// `"left"` or `"right"`.
     pub wheel: &'static str,
-    /// Shift before the jump, m.
+    /// Last shift on the contact before the jump, m.
     pub y_from_m: f64,
-    /// Shift after it, m.
+    /// First shift on the contact after it, m.
     pub y_to_m: f64,
     /// Lateral contact position (from the wheelset centre) before, m.
     pub position_from_m: f64,
@@ -637,42 +860,54 @@ pub struct ContactJump {
     pub position_to_m: f64,
 }
 
-impl ContactTable {
-    /// Tabulates `wheelset` at `ys` (ascending, spanning 0).
-    pub fn new(wheelset: &ProfileWheelset, ys: &[f64]) -> Result<Self, ContactError> {
-        let mut rows: Vec<[f64; COLUMNS]> = Vec::with_capacity(ys.len());
-        let mut two_point = Vec::with_capacity(ys.len());
-        // The roll extrapolated linearly from the two previous shifts (from the last one after
-        // the first, from none before it).
-        let mut previous: [Option<(f64, f64)>; 2] = [None, None];
-        let mut hint = None;
-        let mut gaps = Vec::new();
-        for &y in ys {
-            let guess = match previous {
-                [Some((y1, p1)), Some((y0, p0))] if y1 != y0 => {
-                    p1 + (p1 - p0) * (y - y1) / (y1 - y0)
-                }
-                [Some((_, p1)), _] => p1,
-                _ => 0.0,
-            };
-            let ((c, tl, tr), samples) = wheelset
-                .contact_tracked(y, guess, hint, &mut gaps)
-                .ok_or(ContactError::OutsideDomain {
+/// One solved row of the table.
+#[derive(Debug, Clone, Copy)]
+struct Node {
+    y: f64,
+    row: [f64; COLUMNS],
+    samples: (usize, usize),
+    two_point: (bool, bool),
+}
+
+impl Node {
+    fn roll(&self) -> f64 {
+        self.row[0]
+    }
+    /// Lateral contact positions (left, right), m.
+    fn positions(&self) -> (f64, f64) {
+        (self.row[3], self.row[9])
+    }
+}
+
+/// Builds a table's rows: the solver with its scratch.
+struct Tabulator<'a> {
+    wheelset: &'a ProfileWheelset,
+    gaps: Vec<f64>,
+}
+
+impl Tabulator<'_> {
+    fn node(&mut self, y: f64, guess: f64, hints: &[(usize, usize)]) -> Result<Node, ContactError> {
+        let ((c, tl, tr), samples) = self
+            .wheelset
+            .contact_tracked(y, guess, hints, &mut self.gaps)
+            .ok_or(ContactError::OutsideDomain {
                 y_m: y,
                 yaw_rad: 0.0,
                 reason: "no contact inside both profiles' ranges at this shift (the profiles do not \
                          touch, or the touch lies at a profile's end)",
             })?;
-            let k = |w: &WheelContact| {
-                w.curvatures.unwrap_or(ContactCurvatures {
-                    wheel_rolling_per_m: 0.0,
-                    wheel_lateral_per_m: 0.0,
-                    rail_rolling_per_m: 0.0,
-                    rail_lateral_per_m: 0.0,
-                })
-            };
-            let (kl, kr) = (k(&c.left), k(&c.right));
-            rows.push([
+        let k = |w: &WheelContact| {
+            w.curvatures.unwrap_or(ContactCurvatures {
+                wheel_rolling_per_m: 0.0,
+                wheel_lateral_per_m: 0.0,
+                rail_rolling_per_m: 0.0,
+                rail_lateral_per_m: 0.0,
+            })
+        };
+        let (kl, kr) = (k(&c.left), k(&c.right));
+        Ok(Node {
+            y,
+            row: [
                 c.roll_rad,
                 c.centre_height_m,
                 c.left.rolling_radius_m,
@@ -687,29 +922,207 @@ impl ContactTable {
                 kr.wheel_rolling_per_m,
                 kr.wheel_lateral_per_m,
                 kr.rail_lateral_per_m,
-                0.0,
-            ]);
-            previous = [Some((y, c.roll_rad)), previous[0]];
-            hint = Some(samples);
-            two_point.push((tl, tr));
-        }
-        let columns = (0..COLUMNS)
-            .map(|j| {
-                let col: Vec<f64> = rows.iter().map(|r| r[j]).collect();
-                CubicSpline::new(ys, &col).ok_or(ContactError::InvalidParameter {
-                    name: "contact table",
-                    value: ys.len() as f64,
-                    rule: "needs at least 3 ascending shifts",
-                })
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let z_centre = columns[1].eval(0.0).map_or(0.0, |v| v.0);
-        Ok(Self {
-            ys: ys.to_vec(),
-            columns,
-            two_point,
-            z_centre,
+            ],
+            samples,
+            two_point: (tl, tr),
         })
+    }
+
+    /// The wheel whose contact moves more from `a` to `b` (0 left, 1 right) and by how much, m.
+    fn moved(a: &Node, b: &Node) -> (usize, f64) {
+        let (pa, pb) = (a.positions(), b.positions());
+        let (dl, dr) = ((pb.0 - pa.0).abs(), (pb.1 - pa.1).abs());
+        if dl >= dr { (0, dl) } else { (1, dr) }
+    }
+
+    /// Pushes onto `out`, in order, rows strictly between `a` and `b` (computed, not
+    /// interpolated) that bound the jumps of a contact point between them, each to
+    /// [`JUMP_LOCATION_M`]; `cuts` gets the index of the first row after each jump. Examined are
+    /// rows between which a contact point moves faster than [`JUMP_RATE`] times the shift (at the
+    /// table's own step, `parent_rate` `None`) or, inside such an interval, faster than 1.5 times
+    /// the enclosing interval's rate (a jump's half doubles it; a continuous move's halves keep
+    /// it) or than 100 (no roll-over is that fast). The jump is first sought as the shift where
+    /// the two touches are equally deep (walks only, [`ProfileWheelset::branch_crossing`]), its
+    /// bracket checked by whole-wheel scans; failing that (a fast roll-over, or a third touch in
+    /// between), the interval is halved. Two jumps of equal size inside one table step split a
+    /// halved interval evenly and are not resolved.
+    #[allow(clippy::too_many_arguments)]
+    fn locate_jumps(
+        &mut self,
+        a: &Node,
+        b: &Node,
+        parent_rate: Option<f64>,
+        out: &mut Vec<Node>,
+        cuts: &mut Vec<usize>,
+        jumps: &mut Vec<ContactJump>,
+        depth: usize,
+    ) -> Result<(), ContactError> {
+        let (wheel, moved) = Self::moved(a, b);
+        let rate = moved / (b.y - a.y);
+        let examine = moved > JUMP_M
+            && match parent_rate {
+                None => rate > JUMP_RATE,
+                Some(p) => rate > 1.5 * p || rate > JUMP_M / JUMP_LOCATION_M,
+            };
+        if !examine || depth > 40 {
+            return Ok(());
+        }
+        let sub = Some(rate);
+        let at = |n: &Node| {
+            if wheel == 0 {
+                n.positions().0
+            } else {
+                n.positions().1
+            }
+        };
+        if b.y - a.y <= JUMP_LOCATION_M {
+            cuts.push(out.len());
+            jumps.push(ContactJump {
+                wheel: if wheel == 0 { "left" } else { "right" },
+                y_from_m: a.y,
+                y_to_m: b.y,
+                position_from_m: at(a),
+                position_to_m: at(b),
+            });
+            return Ok(());
+        }
+        let sample = |n: &Node| if wheel == 0 { n.samples.0 } else { n.samples.1 };
+        let seeds = [a.samples, b.samples];
+        let guess = |y: f64| a.roll() + (b.roll() - a.roll()) * (y - a.y) / (b.y - a.y);
+        let crossing = self.wheelset.branch_crossing(
+            if wheel == 0 { 1.0 } else { -1.0 },
+            (a.y, a.roll(), a.samples),
+            (b.y, b.roll(), b.samples),
+            &mut self.gaps,
+        );
+        if let Some((y0, k0, y1, k1)) = crossing {
+            let lo = if y0 > a.y {
+                self.node(y0, guess(y0), &seeds)?
+            } else {
+                *a
+            };
+            let hi = if y1 < b.y {
+                self.node(y1, guess(y1), &seeds)?
+            } else {
+                *b
+            };
+            if sample(&lo) == k0 && sample(&hi) == k1 {
+                if lo.y > a.y {
+                    self.locate_jumps(a, &lo, sub, out, cuts, jumps, depth + 1)?;
+                    out.push(lo);
+                }
+                self.locate_jumps(&lo, &hi, sub, out, cuts, jumps, depth + 1)?;
+                if hi.y < b.y {
+                    out.push(hi);
+                    self.locate_jumps(&hi, b, sub, out, cuts, jumps, depth + 1)?;
+                }
+                return Ok(());
+            }
+        }
+        let y = 0.5 * (a.y + b.y);
+        let mid = self.node(y, guess(y), &seeds)?;
+        self.locate_jumps(a, &mid, sub, out, cuts, jumps, depth + 1)?;
+        out.push(mid);
+        self.locate_jumps(&mid, b, sub, out, cuts, jumps, depth + 1)
+    }
+}
+
+impl ContactTable {
+    /// Tabulates `wheelset` at `ys` (ascending, at least 3 shifts, spanning 0).
+    pub fn new(wheelset: &ProfileWheelset, ys: &[f64]) -> Result<Self, ContactError> {
+        if ys.len() < 3
+            || ys
+                .windows(2)
+                .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
+        {
+            return Err(ContactError::InvalidParameter {
+                name: "contact table",
+                value: ys.len() as f64,
+                rule: "needs at least 3 ascending shifts",
+            });
+        }
+        let mut tab = Tabulator {
+            wheelset,
+            gaps: Vec::new(),
+        };
+        // The roll extrapolated linearly from the two previous shifts (from the last one after
+        // the first, from none before it); each wheel's contact followed from the last shift's.
+        let mut nodes: Vec<Node> = Vec::with_capacity(ys.len());
+        for &y in ys {
+            let guess = match nodes.as_slice() {
+                [.., n0, n1] => n1.roll() + (n1.roll() - n0.roll()) * (y - n1.y) / (n1.y - n0.y),
+                [n1] => n1.roll(),
+                [] => 0.0,
+            };
+            let hint = nodes.last().map(|n| n.samples);
+            nodes.push(tab.node(y, guess, hint.as_slice())?);
+        }
+        let two_point = nodes.iter().map(|n| n.two_point).collect();
+        // Jumps located between the shifts; the rows bounding them join the table.
+        let mut out: Vec<Node> = Vec::with_capacity(nodes.len() + 8);
+        let mut cuts = Vec::new();
+        let mut jumps = Vec::new();
+        out.push(nodes[0]);
+        for w in nodes.windows(2) {
+            tab.locate_jumps(&w[0], &w[1], None, &mut out, &mut cuts, &mut jumps, 0)?;
+            out.push(w[1]);
+        }
+        jumps.sort_by(|a, b| {
+            (a.wheel != "left", a.y_from_m)
+                .partial_cmp(&(b.wheel != "left", b.y_from_m))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        let mut segments = Vec::with_capacity(cuts.len() + 1);
+        let mut start = 0;
+        for end in cuts.iter().copied().chain([out.len()]) {
+            let part = &out[start..end];
+            let columns = if part.len() == 1 {
+                Err(part[0].row)
+            } else {
+                let x: Vec<f64> = part.iter().map(|n| n.y).collect();
+                (0..COLUMNS)
+                    .map(|j| {
+                        let col: Vec<f64> = part.iter().map(|n| n.row[j]).collect();
+                        CubicSpline::new(&x, &col).ok_or(ContactError::InvalidParameter {
+                            name: "contact table",
+                            value: x.len() as f64,
+                            rule: "a stretch between jumps is not ascending in the shift",
+                        })
+                    })
+                    .collect::<Result<Vec<_>, _>>()
+                    .map(Ok)?
+            };
+            segments.push(Segment {
+                lo: part[0].y,
+                hi: part[part.len() - 1].y,
+                columns,
+            });
+            start = end;
+        }
+        let mut table = Self {
+            ys: ys.to_vec(),
+            segments,
+            two_point,
+            jumps,
+            z_centre: 0.0,
+        };
+        table.z_centre = table.segment(0.0).map_or(0.0, |s| s.value(1, 0.0));
+        Ok(table)
+    }
+
+    /// The segment holding y: the last one starting at or before y, or in the ≤ 1 µm bracket
+    /// of a jump, the nearer of its two; `None` outside the table.
+    fn segment(&self, y: f64) -> Option<&Segment> {
+        let (first, last) = (self.segments.first()?, self.segments.last()?);
+        if !(y >= first.lo && y <= last.hi) {
+            return None;
+        }
+        let i = self.segments.partition_point(|s| s.lo <= y).max(1) - 1;
+        let s = &self.segments[i];
+        match self.segments.get(i + 1) {
+            Some(next) if y > s.hi && next.lo - y < y - s.hi => Some(next),
+            _ => Some(s),
+        }
     }
 
     /// Shifts tabulated, m.
@@ -717,27 +1130,10 @@ impl ContactTable {
         &self.ys
     }
 
-    /// Jumps of the contact point: adjacent shifts between which a wheel's contact moves by more
-    /// than [`JUMP_M`] across the profile (a jump, not a roll-over; the table interpolates across
-    /// it, so values inside the interval are not physical).
-    pub fn jumps(&self) -> Vec<ContactJump> {
-        let mut out = Vec::new();
-        for (col, wheel) in [(3usize, "left"), (9, "right")] {
-            let at = |y: f64| self.columns[col].eval(y).map_or(f64::NAN, |v| v.0);
-            for w in self.ys.windows(2) {
-                let (a, b) = (at(w[0]), at(w[1]));
-                if (b - a).abs() > JUMP_M {
-                    out.push(ContactJump {
-                        wheel,
-                        y_from_m: w[0],
-                        y_to_m: w[1],
-                        position_from_m: a,
-                        position_to_m: b,
-                    });
-                }
-            }
-        }
-        out
+    /// Jumps of the contact point (left wheel first, each ascending in y), located to
+    /// [`JUMP_LOCATION_M`]: the table's values step there.
+    pub fn jumps(&self) -> &[ContactJump] {
+        &self.jumps
     }
 
     /// Two-point contact flags (left, right) per tabulated shift.
@@ -749,37 +1145,33 @@ impl ContactTable {
 impl ContactGeometry for ContactTable {
     fn evaluate(&self, y: f64, yaw: f64) -> Result<WheelsetContact, ContactError> {
         check_input(y, yaw)?;
-        let v = |j: usize| {
-            self.columns[j]
-                .eval(y)
-                .map(|e| e.0)
-                .ok_or(ContactError::OutsideDomain {
-                    y_m: y,
-                    yaw_rad: yaw,
-                    reason: "outside the contact table's range of shifts (contact.profile_table_y_max_m)",
-                })
-        };
-        let wheel = |o: usize, sigma: f64| -> Result<WheelContact, ContactError> {
-            let (r, e, d) = (v(o)?, v(o + 1)?, v(o + 2)?);
-            Ok(WheelContact {
+        let seg = self.segment(y).ok_or(ContactError::OutsideDomain {
+            y_m: y,
+            yaw_rad: yaw,
+            reason: "outside the contact table's range of shifts (contact.profile_table_y_max_m)",
+        })?;
+        let v = |j: usize| seg.value(j, y);
+        let wheel = |o: usize, sigma: f64| {
+            let (r, e, d) = (v(o), v(o + 1), v(o + 2));
+            WheelContact {
                 rolling_radius_m: r,
                 lateral_position_m: e,
                 contact_angle_rad: d,
                 // First order in yaw, as for the cone: X = ∓α·(e − r·tan δ).
                 longitudinal_position_m: -sigma * yaw * (e - r * d.tan()),
                 curvatures: Some(ContactCurvatures {
-                    wheel_rolling_per_m: v(o + 3)?,
-                    wheel_lateral_per_m: v(o + 4)?,
+                    wheel_rolling_per_m: v(o + 3),
+                    wheel_lateral_per_m: v(o + 4),
                     rail_rolling_per_m: 0.0,
-                    rail_lateral_per_m: v(o + 5)?,
+                    rail_lateral_per_m: v(o + 5),
                 }),
-            })
+            }
         };
         Ok(WheelsetContact {
-            roll_rad: v(0)?,
-            centre_height_m: v(1)? - self.z_centre,
-            left: wheel(2, 1.0)?,
-            right: wheel(8, -1.0)?,
+            roll_rad: v(0),
+            centre_height_m: v(1) - self.z_centre,
+            left: wheel(2, 1.0),
+            right: wheel(8, -1.0),
         })
     }
 
@@ -812,8 +1204,8 @@ mod tests {
             for i in -200..=200 {
                 let y = i as f64 * 5e-5;
                 let full = ws.solve_exhaustive(y, 0.0, &mut gaps).unwrap();
-                let cold = ws.solve_from(y, 0.0, None, &mut gaps).unwrap();
-                let warm = ws.solve_from(y, guess, hint, &mut gaps).unwrap();
+                let cold = ws.solve_from(y, 0.0, &[], &mut gaps).unwrap();
+                let warm = ws.solve_from(y, guess, hint.as_slice(), &mut gaps).unwrap();
                 for got in [cold, warm] {
                     worst[0] = worst[0].max((got.psi - full.psi).abs());
                     worst[1] = worst[1].max((got.left.s_wheel - full.left.s_wheel).abs());

@@ -19,11 +19,11 @@ pub struct CubicSpline {
 }
 
 impl CubicSpline {
-    /// Builds the spline; `None` for fewer than 3 points, non-finite values or x not strictly
+    /// Builds the spline (two points: the straight line); `None` for fewer than 2 points, non-finite values or x not strictly
     /// increasing.
     pub fn new(x: &[f64], y: &[f64]) -> Option<Self> {
         let n = x.len();
-        if n < 3 || y.len() != n || x.iter().chain(y).any(|v| !v.is_finite()) {
+        if n < 2 || y.len() != n || x.iter().chain(y).any(|v| !v.is_finite()) {
             return None;
         }
         if x.windows(2).any(|w| w[1] <= w[0]) {
@@ -96,7 +96,7 @@ impl CubicSpline {
     }
 
     /// The knot interval i of x: `x_i ≤ x < x_{i+1}`, or an end interval at the ends.
-    #[inline]
+    #[inline(always)]
     fn locate(&self, x: f64) -> Option<usize> {
         if !self.covers(x) {
             return None;
@@ -104,6 +104,9 @@ impl CubicSpline {
         let last = self.x.len() - 2;
         let j = (((x - self.x[0]) * self.inv_width) as usize).min(self.bucket.len() - 1);
         let mut i = self.bucket[j] as usize;
+        // One step without a branch (buckets are finer than most knot intervals), then a walk
+        // for clustered knots.
+        i += usize::from(i < last && self.x[i + 1] <= x);
         while i < last && self.x[i + 1] <= x {
             i += 1;
         }
