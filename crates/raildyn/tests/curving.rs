@@ -354,3 +354,124 @@ fn paper_figure_sweeps_cover_the_paper_ranges() {
             .all(|s| s.points[0].tread_shape == Some(TreadShape::Convex))
     );
 }
+
+/// S1002 on 60E1 with the textbook's simplifications (given f11 = f22 = 10 MN, no spin, no
+/// gravitational stiffness, balanced cant).
+fn profiles(extra: &[&str]) -> (Config, Result<CurvingResult, CurvingError>) {
+    let mut sets = vec![
+        "contact.model=profiles",
+        "creep.coefficients=given",
+        "creep.f11_n=1e7",
+        "creep.f22_n=1e7",
+        "creep.f23_n_m=0",
+        "creep.f33_n_m2=0",
+        "effects.gravitational_stiffness=false",
+        "effects.spin_creep=false",
+        "secondary.longitudinal_stiffness_n_m=0",
+    ];
+    sets.extend_from_slice(extra);
+    let c = config(&sets);
+    let m = c.curving_model().unwrap();
+    let mut case = c.curve_case();
+    case.cant_m = case.balanced_cant_m(m.rail_centre_distance_m);
+    let r = m.solve(&case, None);
+    (c, r)
+}
+
+#[test]
+fn free_wheelsets_on_profiles_roll_purely() {
+    // Free wheelsets in a balanced curve roll without longitudinal creep: both wheels'
+    // ξ = 0 gives r_L/r_R = (1 − e_L/Rc)/(1 + e_R/Rc) in a left-hand curve (each contact
+    // travels on its own radius, e_j from the table), a condition on the geometry alone, solved
+    // here by bisection on the table; the wheelsets are radial.
+    use raildyn::contact::ContactGeometry;
+    for (inc, rc) in [("1:inf", 2000.0), ("1:inf", 5000.0), ("1:20", 600.0)] {
+        let (c, r) = profiles(&[
+            &format!("track.rail_inclination_rad=\"{inc}\""),
+            &format!("track.curve_radius_m={rc}"),
+            "primary.longitudinal_stiffness_n_m=0",
+            "primary.lateral_stiffness_n_m=0",
+        ]);
+        let table = c.profile_table().unwrap();
+        let g = |y: f64| {
+            let w = table.evaluate(y, 0.0).unwrap();
+            w.left.rolling_radius_m * (1.0 + w.right.lateral_position_m / rc)
+                - w.right.rolling_radius_m * (1.0 - w.left.lateral_position_m / rc)
+        };
+        let r = match r {
+            Ok(r) => r,
+            // At 1:20 the tread gives Δr of at most ≈0.4 mm before the flange-root jump at
+            // 6.04 mm; pure rolling on Rc = 600 m needs 2·e0·r0/Rc = 1.1 mm: at the jump.
+            Err(CurvingError::AtContactJumpFrom { jump_m, .. }) if inc == "1:20" => {
+                assert!((jump_m.abs() - 6.0396e-3).abs() < 1e-6, "{jump_m}");
+                continue;
+            }
+            Err(e) => panic!("{inc} Rc {rc}: {e}"),
+        };
+        let (mut a, mut b) = (-9e-3, 0.0);
+        assert!(g(a) < 0.0 && g(b) > 0.0);
+        for _ in 0..60 {
+            let m = 0.5 * (a + b);
+            if g(m) < 0.0 { a = m } else { b = m }
+        }
+        for w in &r.wheelsets {
+            println!(
+                "{inc} Rc {rc}: y {:.6} mm, pure rolling {:.6} mm",
+                w.lateral_m * 1e3,
+                a * 1e3
+            );
+            assert!((w.lateral_m - a).abs() < 1e-8, "{} vs {a}", w.lateral_m);
+            assert!(w.yaw_rad.abs() < 1e-9, "{}", w.yaw_rad);
+        }
+    }
+}
+
+#[test]
+fn curving_on_profiles_stops_at_a_contact_jump() {
+    // S1002 on 60E1 at 1:40 jumps at y = ±0.226 mm (752 → 742 mm on the wheel): Δr steps
+    // there by ≈0.2 mm, more than a curve of a few km asks for, so the equilibrium of the leading
+    // wheelset sits at the jump (two-point contact) from Rc ≈ 26 km down. raildyn says so.
+    let (_, r) = profiles(&[
+        "track.rail_inclination_rad=\"1:40\"",
+        "track.curve_radius_m=5000",
+    ]);
+    match r {
+        Err(CurvingError::AtContactJumpFrom {
+            wheelset,
+            y_m,
+            jump_m,
+            radius_m,
+        }) => {
+            assert_eq!(wheelset, 1);
+            assert!((jump_m + 0.226e-3).abs() < 1e-6, "{jump_m}");
+            assert!((y_m - jump_m).abs() < 2e-4, "{y_m}");
+            assert!(radius_m > 5000.0 && radius_m < 1e5, "{radius_m}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // Where the equilibrium lies between jumps (1:∞, Rc = 2000 m, first jump at 3.7 mm), it is
+    // solved, and a right-hand curve mirrors it.
+    let (_, l) = profiles(&[
+        "track.rail_inclination_rad=\"1:inf\"",
+        "track.curve_radius_m=2000",
+    ]);
+    let (_, m) = profiles(&[
+        "track.rail_inclination_rad=\"1:inf\"",
+        "track.curve_radius_m=-2000",
+    ]);
+    let (l, m) = (l.unwrap(), m.unwrap());
+    for (a, b) in l.wheelsets.iter().zip(&m.wheelsets) {
+        assert!(
+            a.lateral_m < 0.0 && a.lateral_m > -3.7e-3,
+            "{}",
+            a.lateral_m
+        );
+        assert!(
+            (a.lateral_m + b.lateral_m).abs() < 1e-8,
+            "{} {}",
+            a.lateral_m,
+            b.lateral_m
+        );
+        assert!((a.yaw_rad + b.yaw_rad).abs() < 1e-8);
+    }
+}

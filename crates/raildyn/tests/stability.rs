@@ -278,3 +278,122 @@ fn vehicle_with_rigid_primary_approaches_the_rigid_bogie() {
     assert!((v12 / b12 - 1.0).abs() < 0.03, "{v12} vs {b12}");
     assert!((v12 / v10 - 1.0).abs() < 0.02 && (b12 / b10 - 1.0).abs() < 0.02);
 }
+
+#[test]
+fn harmonic_linearisation_of_the_cone_is_its_slope() {
+    // r_j = r0 ± γe·y is linear: the gain of its fundamental is γe at every amplitude.
+    use raildyn::vehicle::linear::CentredContact;
+    let c = textbook(&[]);
+    let g = c.contact_geometry().unwrap();
+    let centre = CentredContact::from_geometry(g.as_ref()).unwrap();
+    for a in [1e-3, 3e-3, 8e-3] {
+        let h = CentredContact::harmonic(g.as_ref(), a).unwrap();
+        assert!((h.conicity - 0.184).abs() < 1e-12, "{a}: {}", h.conicity);
+        assert!((h.conicity - centre.conicity).abs() < 1e-9);
+        assert_eq!(h.rolling_radius_m, centre.rolling_radius_m);
+    }
+    assert!(CentredContact::harmonic(g.as_ref(), 0.0).is_err());
+    assert!(CentredContact::harmonic(g.as_ref(), f64::NAN).is_err());
+}
+
+#[test]
+fn harmonic_linearisation_tends_to_the_centred_slopes() {
+    // Exact two-arc contact (R = 0.45 from γe = 0.2, R' = 0.3): smooth at the centre, so the
+    // describing-function gains approach the derivatives there as A → 0, the error O(A²).
+    use raildyn::vehicle::linear::CentredContact;
+    let c = config(&["contact.model=two-arc-exact"]);
+    let g = c.contact_geometry().unwrap();
+    let d = CentredContact::from_geometry(g.as_ref()).unwrap();
+    let err = |a: f64| {
+        let h = CentredContact::harmonic(g.as_ref(), a).unwrap();
+        [
+            (h.conicity / d.conicity - 1.0).abs(),
+            (h.roll_coefficient / d.roll_coefficient - 1.0).abs(),
+            (h.contact_angle_slope / d.contact_angle_slope - 1.0).abs(),
+            (h.height_yy / d.height_yy - 1.0).abs(),
+        ]
+    };
+    let (e1, e2) = (err(4e-4), err(2e-4));
+    for k in 0..4 {
+        assert!(e2[k] < 1e-3, "{k}: {e2:?}");
+        // Halving A quarters the error (to within the centred differences' own 1e-5 step).
+        assert!(e2[k] < 0.3 * e1[k] + 1e-6, "{k}: {e1:?} → {e2:?}");
+    }
+}
+
+#[test]
+fn profiles_restrained_wheelset_matches_the_closed_form_at_the_harmonic_conicity() {
+    // S1002 on 60E1 at 1:40 has contact jumps (0.23, 5.0 mm), so its linear models use the
+    // harmonic linearisation at 3 mm. With the load, spin and gyroscopic terms off and given
+    // creep coefficients, the restrained wheelset is the textbook one of
+    // `restrained_wheelset_matches_the_closed_form` with λ the harmonic conicity, except for
+    // the roll coupling χ = 1 + r0·Γ on the lateral creep force and m' = m + Ix·Γ²; scaling
+    // y by χ turns it into that form with m'/χ², ky/χ² and λ/χ. λ and Γ are taken here from
+    // EN 15302's harmonic linearisation (`DeltaR`, Annex C, 2000 points, Δr linear between the
+    // table's nodes) of the table's Δr and 2ψ: independent of `CentredContact::harmonic`.
+    use raildyn::contact::ContactGeometry;
+    use raildyn::contact::conicity::{ConicityMethod, DeltaR};
+    let c = config(&[
+        "contact.model=profiles",
+        "track.rail_inclination_rad=\"1:40\"",
+        "wheelset.load_kg=0",
+        "creep.coefficients=given",
+        "creep.f11_n=1e7",
+        "creep.f22_n=1e7",
+        "creep.f23_n_m=0",
+        "creep.f33_n_m2=0",
+        "effects.gravitational_stiffness=false",
+        "effects.spin_creep=false",
+        "effects.gyroscopic=false",
+        "restraint.lateral_stiffness_n_m=1e6",
+        "restraint.yaw_stiffness_n_m_rad=2e6",
+    ]);
+    let table = c.profile_table().unwrap();
+    let mut dr = Vec::new();
+    let mut roll = Vec::new();
+    for &y in table.shifts() {
+        let w = table.evaluate(y, 0.0).unwrap();
+        dr.push((y, w.delta_r_m()));
+        roll.push((y, 2.0 * w.roll_rad));
+    }
+    let a = 3e-3;
+    let lam = DeltaR::new(&dr)
+        .unwrap()
+        .equivalent_conicity(a, ConicityMethod::Harmonic)
+        .unwrap();
+    let gamma = DeltaR::new(&roll)
+        .unwrap()
+        .equivalent_conicity(a, ConicityMethod::Harmonic)
+        .unwrap();
+    let k = c.centred_contact().unwrap();
+    println!(
+        "harmonic at 3 mm: γe {:.6} (DeltaR {lam:.6}), Γ {:.6} (DeltaR {gamma:.6}) rad/m",
+        k.conicity, k.roll_coefficient
+    );
+    assert!(
+        (k.conicity - lam).abs() < 2e-4 * lam,
+        "{} vs {lam}",
+        k.conicity
+    );
+    assert!((k.roll_coefficient - gamma).abs() < 2e-3 * gamma.abs());
+
+    let (r0, l) = (k.rolling_radius_m, k.lateral_position_m);
+    let chi = 1.0 + r0 * gamma;
+    let m = (c.wheelset.mass_kg + c.wheelset.roll_inertia_kg_m2 * gamma * gamma) / (chi * chi);
+    let (i, f, ky, kp) = (c.wheelset.yaw_inertia_kg_m2, 1e7, 1e6 / (chi * chi), 2e6);
+    let lam = lam / chi;
+    let p = m * f * l * l + i * f;
+    let closed = ((r0 * l / lam) * (f * kp + f * l * l * ky)
+        / p
+        / (1.0 - r0 * l * (m * kp - i * ky).powi(2) / (4.0 * lam * p * p)))
+        .sqrt();
+    let vc = c
+        .stability_system(StabilityModel::RestrainedWheelset)
+        .unwrap()
+        .critical_speed(1.0, 300.0, 60)
+        .unwrap()
+        .critical_speed_m_s
+        .unwrap();
+    println!("restrained wheelset on profiles: Vc {vc:.4} m/s, closed form {closed:.4} m/s");
+    assert!((vc / closed - 1.0).abs() < 1e-3, "{vc} vs {closed}");
+}

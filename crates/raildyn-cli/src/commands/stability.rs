@@ -62,6 +62,18 @@ struct Report {
     speed_m_s: f64,
     eigenvalues: Vec<[f64; 2]>,
     modes: Vec<Mode>,
+    /// The harmonic linearisation of the contact geometry, when used (profiles, or
+    /// `contact.linearisation_amplitude_m` set).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    linearisation: Option<Linearisation>,
+}
+
+#[derive(Serialize)]
+struct Linearisation {
+    amplitude_m: f64,
+    equivalent_conicity: f64,
+    roll_coefficient_rad_m: f64,
+    contact_angle_slope_rad_m: f64,
 }
 
 fn usage(e: StabilityError) -> anyhow::Error {
@@ -120,6 +132,20 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         .map(|(a, b)| [a, b])
         .collect();
     let modes = system.modes(v).map_err(usage)?;
+    let linearisation = match cfg.linearisation_amplitude_m() {
+        Some(a) => {
+            let k = cfg
+                .centred_contact()
+                .map_err(|e| UsageError(e.to_string()))?;
+            Some(Linearisation {
+                amplitude_m: a,
+                equivalent_conicity: k.conicity,
+                roll_coefficient_rad_m: k.roll_coefficient,
+                contact_angle_slope_rad_m: k.contact_angle_slope,
+            })
+        }
+        None => None,
+    };
     let report = Report {
         model: args.model.clone(),
         critical_speed_m_s: crit.critical_speed_m_s,
@@ -131,6 +157,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         speed_m_s: v,
         eigenvalues,
         modes,
+        linearisation,
     };
     let text = match args.format {
         Format::Json => serde_json::to_string_pretty(&report)? + "\n",
@@ -166,10 +193,18 @@ fn table(r: &Report) -> String {
         ),
         (None, _, _) => format!("unstable already at {} m/s", r.speed_min_m_s),
     };
-    let mut s = format!(
-        "model {}: {verdict}\n\nmodes at {} m/s:\n",
-        r.model, r.speed_m_s
-    );
+    let mut s = format!("model {}: {verdict}\n", r.model);
+    if let Some(l) = &r.linearisation {
+        s.push_str(&format!(
+            "contact linearised for a harmonic motion of amplitude {:.2} mm \
+             (contact.linearisation_amplitude_m): γe = {:.5}, Γ = {:.5} rad/m, k_δ = {:.4} rad/m\n",
+            l.amplitude_m * 1e3,
+            l.equivalent_conicity,
+            l.roll_coefficient_rad_m,
+            l.contact_angle_slope_rad_m
+        ));
+    }
+    s.push_str(&format!("\nmodes at {} m/s:\n", r.speed_m_s));
     let mut t = Table::new(&["re[1/s]", "im[rad/s]", "f[Hz]", "ζ", "dominant DOF"]);
     for m in &r.modes {
         let dom = m

@@ -22,6 +22,14 @@ use serde::Serialize;
 pub const GRAVITY_M_S2: f64 = 9.80665;
 
 const N_UNKNOWNS: usize = 12;
+/// A contact angle above this is on the flange, rad: 0.5 (29°), above the tread and flange-root
+/// angles of worn and new treads (S1002: the tread's sections reach 0.3 rad before the root
+/// radius turns to the 70° flank, 1.22 rad).
+const FLANGE_CONTACT_ANGLE_RAD: f64 = 0.5;
+/// A wheelset whose last iterate lies this close to a jump of the contact point is taken to
+/// settle at the jump, m: 0.2 mm, where the line search stalls when the lateral force changes
+/// sign across the jump (seen 0.02–0.1 mm from it on S1002/60E1).
+const AT_JUMP_M: f64 = 2e-4;
 const MAX_ITERATIONS: usize = 100;
 /// Convergence: largest scaled residual (forces over the axle load, moments over axle load × e0).
 pub const TOLERANCE: f64 = 1e-11;
@@ -89,6 +97,39 @@ pub enum CurvingError {
         residual: f64,
         /// A hint at the cause.
         hint: String,
+    },
+    /// The equilibrium sits at a jump of the contact point: a wheelset would need both contact
+    /// points at once (two-point contact), which the single-point curving model does not carry.
+    #[error(
+        "wheelset {wheelset} settles at the contact-point jump at y = {:.3} mm (last iterate {:.3} mm): its equilibrium needs two-point contact there, sharing the load between the two touches, which raildyn's curving model (one contact per wheel) does not carry; `raildyn contact` lists the jumps",
+        jump_m * 1e3,
+        y_m * 1e3
+    )]
+    AtContactJump {
+        /// 1 leading, 2 trailing.
+        wheelset: usize,
+        /// The wheelset's lateral shift at the last iterate, m.
+        y_m: f64,
+        /// The jump's shift, m.
+        jump_m: f64,
+    },
+    /// Continuation toward the curve stopped where a wheelset reached a jump of the contact
+    /// point: on sharper curves its equilibrium needs two-point contact.
+    #[error(
+        "wheelset {wheelset} reaches the contact-point jump at y = {:.3} mm (at {:.3} mm) already on a curve of radius {:.0} m: on sharper curves its equilibrium needs two-point contact there, sharing the load between the two touches, which raildyn's curving model (one contact per wheel) does not carry; `raildyn contact` lists the jumps",
+        jump_m * 1e3,
+        y_m * 1e3,
+        radius_m.abs()
+    )]
+    AtContactJumpFrom {
+        /// 1 leading, 2 trailing.
+        wheelset: usize,
+        /// The wheelset's lateral shift at the last solved curve, m.
+        y_m: f64,
+        /// The jump's shift, m.
+        jump_m: f64,
+        /// The last solved curve's radius, m.
+        radius_m: f64,
     },
     /// The contact geometry refused a position of the solution.
     #[error("wheelset {wheelset}: {source}")]
@@ -193,7 +234,8 @@ pub struct CurvingWheelset {
     pub yaw_rad: f64,
     /// Angle of attack, positive when the wheelset points toward the outer rail, rad.
     pub angle_of_attack_rad: f64,
-    /// `|y_i| ≥ flangeway clearance`: the flange would touch (the analytic models have none).
+    /// The flange touches: `|y_i| ≥` the flangeway clearance (the analytic models have no
+    /// flange), or a wheel's contact angle above 0.5 rad (real profiles).
     pub flange_contact: bool,
     /// `ω_i`: the spin is `(V/r0)·(1 + ω_i)`.
     pub spin_perturbation: f64,
@@ -454,7 +496,86 @@ impl CurvingModel {
     }
 
     /// Solves the equilibrium, starting from `warm` if given (else from the pure-rolling offset).
+    ///
+    /// On a geometry with jumps of the contact point (real profiles), a cold solve that fails is
+    /// retried by continuation: the curve's curvature and cant scaled by t from near 0 (straight
+    /// track, the centred wheelset) up to 1, each step warm-started from the last, the step
+    /// halved where Newton fails. A wheelset whose equilibrium reaches a jump on the way stops
+    /// it there ([`CurvingError::AtContactJump`], with the radius reached): beyond, its
+    /// equilibrium needs two contact points on a wheel.
     pub fn solve(
+        &self,
+        case: &CurveCase,
+        warm: Option<&CurvingState>,
+    ) -> Result<CurvingResult, CurvingError> {
+        let direct = self.solve_direct(case, warm);
+        match &direct {
+            Err(
+                CurvingError::NoConvergence { .. }
+                | CurvingError::OffTread { .. }
+                | CurvingError::AtContactJump { .. },
+            ) if warm.is_none() && !self.geometry.jumps_m().is_empty() => {
+                match self.solve_by_continuation(case) {
+                    Ok(r) => Ok(r),
+                    Err(e @ CurvingError::AtContactJumpFrom { .. }) => Err(e),
+                    Err(_) => direct,
+                }
+            }
+            _ => direct,
+        }
+    }
+
+    /// [`CurvingModel::solve`]'s continuation (see there); its own failure in place of the
+    /// direct one when it learnt where the equilibrium stops.
+    fn solve_by_continuation(&self, case: &CurveCase) -> Result<CurvingResult, CurvingError> {
+        let at = |t: f64| CurveCase {
+            radius_m: case.radius_m / t,
+            speed_m_s: case.speed_m_s,
+            cant_m: case.cant_m * t,
+        };
+        let (mut t, mut dt) = (0.0f64, 0.05f64);
+        let mut last: Option<CurvingResult> = None;
+        while t < 1.0 {
+            let next = (t + dt).min(1.0);
+            match self.solve_direct(&at(next), last.as_ref().map(|r| &r.state)) {
+                Ok(r) => {
+                    if next >= 1.0 {
+                        return Ok(r);
+                    }
+                    (t, dt) = (next, dt * 1.5);
+                    last = Some(r);
+                }
+                Err(e) => {
+                    dt *= 0.5;
+                    if dt < 1e-4 {
+                        // Stuck: at a jump if a converged wheelset sits next to one.
+                        let jumps = self.geometry.jumps_m();
+                        if let Some(r) = &last {
+                            for (i, w) in r.wheelsets.iter().enumerate() {
+                                if let Some(jump) = nearest_jump(&jumps, w.lateral_m) {
+                                    return Err(CurvingError::AtContactJumpFrom {
+                                        wheelset: i + 1,
+                                        y_m: w.lateral_m,
+                                        jump_m: jump,
+                                        radius_m: at(t).radius_m,
+                                    });
+                                }
+                            }
+                        }
+                        return Err(e);
+                    }
+                }
+            }
+        }
+        Err(CurvingError::Invalid {
+            name: "curve_radius_m",
+            value: case.radius_m,
+            rule: "the continuation did not reach the curve",
+        })
+    }
+
+    /// One Newton solve from `warm` or the pure-rolling offset.
+    fn solve_direct(
         &self,
         case: &CurveCase,
         warm: Option<&CurvingState>,
@@ -500,11 +621,17 @@ impl CurvingModel {
         }
         let y0 = -sign * self.rolling_radius() * self.half_contact_distance()
             / (gamma * case.radius_m.abs());
+        // A table's centre may be nearly flat (S1002 on 60E1 at 1:20: γe = 0.009 there), its
+        // offset far beyond the flange: start inside the table instead.
+        let start = match self.geometry.range_m() {
+            Some(range) => y0.clamp(-0.5 * range, 0.5 * range),
+            None => y0,
+        };
         let sc = self.scales();
         let n0 = p.axle_load_n * 0.5 / sc.normal;
         let mut u = match warm {
             Some(s) => s.0,
-            None => [0.0, 0.0, y0, 0.0, 0.0, n0, n0, y0, 0.0, 0.0, n0, n0],
+            None => [0.0, 0.0, start, 0.0, 0.0, n0, n0, start, 0.0, 0.0, n0, n0],
         };
         let norm = |r: &[f64; N_UNKNOWNS]| r.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         let (mut r, mut evals) = self.residual(&u, &motion, cf, &sc)?;
@@ -515,7 +642,7 @@ impl CurvingModel {
         let mut jac: Option<[[f64; N_UNKNOWNS]; N_UNKNOWNS]> = None;
         while res.is_nan() || res > TOLERANCE {
             if iterations == MAX_ITERATIONS {
-                return Err(self.no_convergence(iterations, res));
+                return Err(self.no_convergence(iterations, res, &u));
             }
             iterations += 1;
             let fresh = jac.is_none();
@@ -565,7 +692,7 @@ impl CurvingModel {
                             uncompensated_acceleration_m_s2: aq,
                             source,
                         },
-                        None => self.no_convergence(iterations, res),
+                        None => self.no_convergence(iterations, res, &u),
                     });
                 }
             };
@@ -586,7 +713,24 @@ impl CurvingModel {
             + p.secondary_yaw_n_m_rad
     }
 
-    fn no_convergence(&self, iterations: usize, residual: f64) -> CurvingError {
+    /// The failure at the last iterate `u`: at a jump of the contact point if a wheelset sits
+    /// within [`AT_JUMP_M`] of one (there the equilibrium needs two contact points per wheel),
+    /// else a stalled line search.
+    fn no_convergence(
+        &self,
+        iterations: usize,
+        residual: f64,
+        u: &[f64; N_UNKNOWNS],
+    ) -> CurvingError {
+        for (wheelset, y) in [(1, u[2]), (2, u[7])] {
+            if let Some(jump) = nearest_jump(&self.geometry.jumps_m(), y) {
+                return CurvingError::AtContactJump {
+                    wheelset,
+                    y_m: y,
+                    jump_m: jump,
+                };
+            }
+        }
         CurvingError::NoConvergence {
             iterations,
             residual,
@@ -660,7 +804,12 @@ impl CurvingModel {
                 lateral_rel_pure_rolling_outward_m: -sign * rel,
                 yaw_rad: o[1],
                 angle_of_attack_rad: -sign * o[1],
-                flange_contact: o[0].abs() >= self.flangeway_clearance_m,
+                flange_contact: o[0].abs() >= self.flangeway_clearance_m
+                    || ev
+                        .forces
+                        .wheels
+                        .iter()
+                        .any(|w| w.contact.contact_angle_rad > FLANGE_CONTACT_ANGLE_RAD),
                 spin_perturbation: o[2],
                 primary_lateral_force_n: ev.primary_lateral_n,
                 wheels: [
@@ -691,6 +840,15 @@ impl CurvingModel {
             state: CurvingState(u),
         })
     }
+}
+
+/// The jump nearest to shift y, if within [`AT_JUMP_M`], m.
+fn nearest_jump(jumps: &[f64], y: f64) -> Option<f64> {
+    jumps
+        .iter()
+        .copied()
+        .filter(|j| (j - y).abs() <= AT_JUMP_M)
+        .min_by(|a, b| (a - y).abs().total_cmp(&(b - y).abs()))
 }
 
 /// Wheelset `i`'s own unknowns from the full vector.

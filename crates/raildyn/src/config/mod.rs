@@ -186,7 +186,19 @@ pub struct Contact {
     pub profile_table_y_max_m: f64,
     /// Step of the profile contact table, m. Default 0.00005, the step issue 3 asks for.
     pub profile_table_step_m: f64,
+    /// Amplitude A of the harmonic (quasi-)linearisation of the contact geometry for the linear
+    /// stability models, m: each slope (γe, Γ, k_δ, z_yy) becomes the gain of its function's
+    /// fundamental over `y = A·sin θ` (`CentredContact::harmonic`). Unset: the derivatives at the
+    /// centre for the analytic models, and 0.003 for `profiles` (EN 14363's equivalent conicity
+    /// is taken at 3 mm; real profiles have contact jumps and no slope at the centre).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub linearisation_amplitude_m: Option<f64>,
 }
+
+/// The amplitude of the harmonic linearisation of tabulated profiles when
+/// `contact.linearisation_amplitude_m` is unset, m: 3 mm, the amplitude at which EN 14363 (and
+/// UIC 518 before it) evaluates the equivalent conicity of a wheelset.
+pub const PROFILE_LINEARISATION_AMPLITUDE_M: f64 = 0.003;
 
 impl Default for Contact {
     fn default() -> Self {
@@ -205,6 +217,7 @@ impl Default for Contact {
             back_to_back_m: 1.360,
             profile_table_y_max_m: 0.010,
             profile_table_step_m: 0.00005,
+            linearisation_amplitude_m: None,
         }
     }
 }
@@ -808,7 +821,6 @@ impl Config {
 
     /// The steady-curving model of this config.
     pub fn curving_model(&self) -> Result<CurvingModel, ModelError> {
-        self.refuse_profiles("steady curving")?;
         Ok(CurvingModel {
             bogie: self.bogie_parameters(),
             geometry: self.contact_geometry()?,
@@ -832,27 +844,6 @@ impl Config {
     }
 }
 
-impl Config {
-    /// Curving and stability do not run on tabulated profiles yet: a pair such as S1002 on 60E1
-    /// has contact-point jumps (at 1:40 one right at y = 0) that a linearisation at the centre or
-    /// a Newton solve on the interpolated table does not survive. Refuse rather than print a
-    /// number (docs/model.md §11).
-    fn refuse_profiles(&self, what: &str) -> Result<(), ContactError> {
-        if self.contact.model == ContactModel::Profiles {
-            return Err(ContactError::Profile {
-                key: "contact.model",
-                message: format!(
-                    "\"profiles\" is not yet supported by {what}: real profile pairs have contact \
-                     jumps that the interpolated table smears; use `raildyn contact` or \
-                     `raildyn conicity` on the profiles, and two-arc-exact with that equivalent \
-                     conicity here"
-                ),
-            });
-        }
-        Ok(())
-    }
-}
-
 /// The linear models of the stability analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -869,10 +860,24 @@ pub enum StabilityModel {
 }
 
 impl Config {
-    /// The centred contact of the configured geometry (slopes by central differences).
+    /// The centred contact of the configured geometry: slopes by central differences at the
+    /// centre, or by harmonic linearisation at `contact.linearisation_amplitude_m` (always for
+    /// profiles, at 3 mm unless set).
     pub fn centred_contact(&self) -> Result<CentredContact, ContactError> {
-        self.refuse_profiles("the linearised (stability) models")?;
-        CentredContact::from_geometry(self.contact_geometry()?.as_ref())
+        let geometry = self.contact_geometry()?;
+        match self.linearisation_amplitude_m() {
+            Some(a) => CentredContact::harmonic(geometry.as_ref(), a),
+            None => CentredContact::from_geometry(geometry.as_ref()),
+        }
+    }
+
+    /// The amplitude of the harmonic linearisation in use, m (`None`: centred derivatives).
+    pub fn linearisation_amplitude_m(&self) -> Option<f64> {
+        match (self.contact.linearisation_amplitude_m, self.contact.model) {
+            (Some(a), _) => Some(a),
+            (None, ContactModel::Profiles) => Some(PROFILE_LINEARISATION_AMPLITUDE_M),
+            (None, _) => None,
+        }
     }
 
     /// Creep coefficients of the centred wheel: given, or Hertz under `N = W·g/(2·cos δ'0)`.

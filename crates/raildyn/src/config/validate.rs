@@ -232,6 +232,22 @@ fn validate_contact(c: &Config) -> Result<(), ConfigError> {
             "must be positive with at most 2000 steps per side",
         ));
     }
+    if let Some(a) = k.linearisation_amplitude_m {
+        if !(a > 0.0 && a <= 0.02) {
+            return Err(ConfigError::invalid(
+                "contact.linearisation_amplitude_m",
+                a,
+                "must lie in (0, 0.02] m",
+            ));
+        }
+        if k.model == ContactModel::Profiles && a >= k.profile_table_y_max_m {
+            return Err(ConfigError::invalid(
+                "contact.linearisation_amplitude_m",
+                a,
+                "must be below contact.profile_table_y_max_m (the motion must stay in the table)",
+            ));
+        }
+    }
     if let Some(r) = k.rolling_radius_right_m {
         if !(r > 0.1 && r < 1.0) {
             return Err(ConfigError::invalid(

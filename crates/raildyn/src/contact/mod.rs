@@ -156,6 +156,17 @@ pub trait ContactGeometry: Send + Sync {
 
     /// Short model name as in the config (`"two-arc-exact"`, …).
     fn name(&self) -> &'static str;
+
+    /// Shifts (m) at which a wheel's contact point jumps (real profiles: the geometry is
+    /// discontinuous there); none for the analytic models.
+    fn jumps_m(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    /// The largest |y| (m) the geometry covers, where it is bounded (a table).
+    fn range_m(&self) -> Option<f64> {
+        None
+    }
 }
 
 pub(crate) fn check_input(y_m: f64, yaw_rad: f64) -> Result<(), ContactError> {

@@ -1178,6 +1178,18 @@ impl ContactGeometry for ContactTable {
     fn name(&self) -> &'static str {
         "profiles"
     }
+
+    fn jumps_m(&self) -> Vec<f64> {
+        self.jumps
+            .iter()
+            .map(|j| 0.5 * (j.y_from_m + j.y_to_m))
+            .collect()
+    }
+
+    fn range_m(&self) -> Option<f64> {
+        let (first, last) = (self.segments.first()?, self.segments.last()?);
+        Some((-first.lo).min(last.hi))
+    }
 }
 
 #[cfg(test)]

@@ -67,6 +67,72 @@ impl CentredContact {
     }
 }
 
+/// Points of the midpoint rule over one period of the harmonic motion in
+/// [`CentredContact::harmonic`]: 256, at which the conical model's exact gains are reproduced to
+/// 1e-15 and EN 15302's harmonic linearisation (2000 points, `DeltaR`) to 1e-6 on S1002/60E1.
+const HARMONIC_POINTS: usize = 256;
+
+impl CentredContact {
+    /// The contact quasi-linearised for a harmonic motion `y = A·sin θ` of amplitude A (m): each
+    /// slope replaced by the gain of the fundamental of its function over the motion (describing
+    /// function), `N[f](A) = 1/(πA)·∫₀^{2π} f(A sin θ)·sin θ dθ` — `γe = N[r1]` (for a symmetric
+    /// pair EN 15302's harmonic linearisation of Δr, Annex C), `Γ = N[ψ]`, `k_δ = N[δ'1]`,
+    /// `z_yy = N[dz/dy]`; r0, e0, δ'0 and `z_αα` from the centred position. For a geometry with
+    /// jumps of the contact point (real profiles) there is no slope at the centre; this is the
+    /// linearisation that EN 14363's equivalent conicity at 3 mm stands for. For a smooth
+    /// geometry it tends to [`CentredContact::from_geometry`] as A → 0, and equals it for the cone.
+    pub fn harmonic(g: &dyn ContactGeometry, amplitude_m: f64) -> Result<Self, ContactError> {
+        if !(amplitude_m.is_finite() && amplitude_m > 0.0) {
+            return Err(ContactError::InvalidParameter {
+                name: "contact.linearisation_amplitude_m",
+                value: amplitude_m,
+                rule: "must be a positive length",
+            });
+        }
+        let centre = Self::from_geometry_at_centre(g)?;
+        let (mut gr, mut gpsi, mut gd, mut gz) = (0.0, 0.0, 0.0, 0.0);
+        let h = 1e-6;
+        for k in 0..HARMONIC_POINTS {
+            let theta = (k as f64 + 0.5) * std::f64::consts::TAU / HARMONIC_POINTS as f64;
+            let (y, w) = (amplitude_m * theta.sin(), theta.sin());
+            let c = g.evaluate(y, 0.0)?;
+            let (p, m) = (g.evaluate(y + h, 0.0)?, g.evaluate(y - h, 0.0)?);
+            gr += c.left.rolling_radius_m * w;
+            gpsi += c.roll_rad * w;
+            gd += c.left.contact_angle_rad * w;
+            gz += (p.centre_height_m - m.centre_height_m) / (2.0 * h) * w;
+        }
+        // ∫₀^{2π} … dθ ≈ Σ · 2π/N, over πA.
+        let scale =
+            std::f64::consts::TAU / HARMONIC_POINTS as f64 / (std::f64::consts::PI * amplitude_m);
+        Ok(Self {
+            conicity: gr * scale,
+            roll_coefficient: gpsi * scale,
+            contact_angle_slope: gd * scale,
+            height_yy: gz * scale,
+            ..centre
+        })
+    }
+
+    /// The centred values (r0, e0, δ'0, `z_αα`) with the slopes of the centred differences.
+    fn from_geometry_at_centre(g: &dyn ContactGeometry) -> Result<Self, ContactError> {
+        let ha = 1e-4;
+        let c = g.evaluate(0.0, 0.0)?;
+        let (pa, ma) = (g.evaluate(0.0, ha)?, g.evaluate(0.0, -ha)?);
+        Ok(Self {
+            rolling_radius_m: c.left.rolling_radius_m,
+            lateral_position_m: c.left.lateral_position_m,
+            contact_angle_rad: c.left.contact_angle_rad,
+            conicity: f64::NAN,
+            roll_coefficient: f64::NAN,
+            contact_angle_slope: f64::NAN,
+            height_yy: f64::NAN,
+            height_aa: (pa.centre_height_m - 2.0 * c.centre_height_m + ma.centre_height_m)
+                / (ha * ha),
+        })
+    }
+}
+
 /// Which effects enter the linear wheelset.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct LinearEffects {
