@@ -825,3 +825,63 @@ fn contact_on_profiles_finds_the_flange_and_names_bad_files() {
         "{e}"
     );
 }
+
+#[test]
+fn stability_and_curving_run_on_profiles() {
+    // Stability: the harmonic linearisation at 3 mm is used and reported.
+    let o = raildyn(&[
+        "stability",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "track.rail_inclination_rad=\"1:40\"",
+        "--model",
+        "bogie",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["linearisation"]["amplitude_m"].as_f64(), Some(0.003));
+    let g = v["linearisation"]["equivalent_conicity"].as_f64().unwrap();
+    assert!((g - 0.1786).abs() < 1e-3, "{g}");
+    assert!(v["critical_speed_m_s"].as_f64().unwrap() > 10.0);
+    // Curving where a wheelset would need two-point contact: one line naming the jump.
+    let o = raildyn(&[
+        "curve",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "track.rail_inclination_rad=\"1:40\"",
+        "--set",
+        "track.curve_radius_m=2000",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("jump at y = -0.226 mm") && e.contains("two-point contact"),
+        "{e}"
+    );
+    assert_eq!(e.lines().count(), 1, "{e}");
+    // And where the equilibrium lies between jumps, a result.
+    let o = raildyn(&[
+        "curve",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "track.rail_inclination_rad=\"1:inf\"",
+        "--set",
+        "track.curve_radius_m=2000",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // An amplitude outside the table is refused naming the key.
+    let o = raildyn(&[
+        "stability",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "contact.linearisation_amplitude_m=0.012",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("contact.linearisation_amplitude_m"));
+}

@@ -648,11 +648,38 @@ fn markdown(
     s
 }
 
+/// One inclination of the profile study.
+struct ProfileRowStudy {
+    name: &'static str,
+    /// tan γe at 3 mm without roll (EN 15302 integration).
+    conicity: Option<f64>,
+    /// First shift with flange contact (no roll), m.
+    flange: Option<f64>,
+    /// With roll: γe of the harmonic linearisation at 3 mm.
+    harmonic: f64,
+    /// The bogie's critical speed on that linearisation, m/s (None: stable to 300 m/s).
+    bogie_vc: Option<f64>,
+}
+
+impl ProfileRowStudy {
+    fn cells(&self) -> [String; 5] {
+        [
+            self.name.to_string(),
+            self.conicity.map_or("–".into(), |g| format!("{g:.4}")),
+            self.flange
+                .map_or("beyond 8 mm".into(), |f| format!("{:.1} mm", f * 1e3)),
+            format!("{:.4}", self.harmonic),
+            self.bogie_vc
+                .map_or("above 300 m/s".into(), |v| format!("{v:.1} m/s")),
+        ]
+    }
+}
+
 /// S1002 on 60E1 at the config's gauge and back-to-back: tan γe at 3 mm without roll (EN 15302
-/// integration) at 1:20, 1:40, 1:∞, and the contact angle versus y at 1:40 with roll.
+/// integration) at 1:20, 1:40, 1:∞, the harmonic γe with roll and the bogie's critical speed on
+/// it, and the contact angle versus y at 1:40 with roll.
 struct ProfileStudy {
-    /// (inclination, tan γe at 3 mm, first shift with flange contact).
-    rows: Vec<(&'static str, Option<f64>, Option<f64>)>,
+    rows: Vec<ProfileRowStudy>,
     angle_series: Vec<Series>,
     jumps: Vec<String>,
 }
@@ -660,20 +687,24 @@ struct ProfileStudy {
 impl ProfileStudy {
     fn html(&self) -> String {
         let mut s = String::from(
-            "<p>S1002 on 60E1, rigid contact without roll (EN 15302), Δr by 0.1 mm, tan γe by Annex B integration.</p>\n<table><tr><th>rail inclination</th><th>tan γe at 3 mm</th><th>flange contact from y</th></tr>\n",
+            "<p>S1002 on 60E1. Without roll (EN 15302): Δr by 0.1 mm, tan γe by Annex B integration. With roll: the contact table's harmonic linearisation at 3 mm and the bogie's critical speed on it (<code>raildyn stability --model bogie</code>).</p>\n<table><tr><th>rail inclination</th><th>tan γe at 3 mm</th><th>flange contact from y</th><th>γe harmonic 3 mm, with roll</th><th>bogie critical speed</th></tr>\n",
         );
-        for (name, g, f) in &self.rows {
+        for r in &self.rows {
+            let c = r.cells();
             let _ = writeln!(
                 s,
-                "<tr><td>{name}</td><td>{}</td><td>{}</td></tr>",
-                g.map_or("–".into(), |g| format!("{g:.4}")),
-                f.map_or("beyond 8 mm".into(), |f| format!("{:.1} mm", f * 1e3))
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                esc(&c[0]),
+                esc(&c[1]),
+                esc(&c[2]),
+                esc(&c[3]),
+                esc(&c[4])
             );
         }
         s.push_str("</table>\n");
         let _ = writeln!(
             s,
-            "<p>At 1:40 with roll the contact point jumps at: {}. The figure <code>profiles</code> shows the contact angle of both wheels; the flange contact is the jump to δ ≈ 1 rad. Not cross-checked against CONTACT's benchmark outputs (docs/VALIDATION.md).</p>",
+            "<p>At 1:40 with roll the contact point jumps at: {}. The figure <code>profiles</code> shows the contact angle of both wheels; the flange contact is the jump to δ ≈ 1 rad. Curving on these profiles stops where a wheelset reaches a jump (two-point contact, not modelled): at 1:40 already at Rc ≈ 26 km. Not cross-checked against CONTACT's benchmark outputs (docs/VALIDATION.md).</p>",
             esc(&self.jumps.join("; "))
         );
         s
@@ -681,19 +712,14 @@ impl ProfileStudy {
 
     fn markdown(&self) -> String {
         let mut s = String::from(
-            "\n## Measured profiles\n\nS1002 on 60E1, rigid contact without roll (EN 15302), Δr by 0.1 mm, tan γe by Annex B integration.\n\n| rail inclination | tan γe at 3 mm | flange contact from y |\n|---|---|---|\n",
+            "\n## Measured profiles\n\nS1002 on 60E1. Without roll (EN 15302): Δr by 0.1 mm, tan γe by Annex B integration. With roll: the contact table's harmonic linearisation at 3 mm and the bogie's critical speed on it.\n\n| rail inclination | tan γe at 3 mm | flange contact from y | γe harmonic 3 mm, with roll | bogie critical speed |\n|---|---|---|---|---|\n",
         );
-        for (name, g, f) in &self.rows {
-            let _ = writeln!(
-                s,
-                "| {name} | {} | {} |",
-                g.map_or("–".into(), |g| format!("{g:.4}")),
-                f.map_or("beyond 8 mm".into(), |f| format!("{:.1} mm", f * 1e3))
-            );
+        for r in &self.rows {
+            let _ = writeln!(s, "| {} |", r.cells().join(" | "));
         }
         let _ = writeln!(
             s,
-            "\nAt 1:40 with roll the contact point jumps at: {}.",
+            "\nAt 1:40 with roll the contact point jumps at: {}. Curving on these profiles stops where a wheelset reaches a jump (two-point contact, not modelled).",
             self.jumps.join("; ")
         );
         s
@@ -722,11 +748,28 @@ fn profile_study(cfg: &raildyn::config::Config) -> anyhow::Result<ProfileStudy> 
         )
         .ok_or_else(|| bad(&format!("{name}: the profiles do not touch at every shift")))?;
         let d = DeltaR::new(&pts).map_err(|e| bad(&e))?;
-        rows.push((
+        let with_roll = raildyn::config::load_over(
+            cfg,
+            &[
+                "contact.model=\"profiles\"".into(),
+                format!("track.rail_inclination_rad={beta}"),
+            ],
+        )
+        .map_err(|e| bad(&e.report(None)))?;
+        let harmonic = with_roll.centred_contact().map_err(|e| bad(&e))?.conicity;
+        let bogie_vc = with_roll
+            .stability_system(StabilityModel::Bogie)
+            .map_err(|e| bad(&e))?
+            .critical_speed(1.0, 300.0, 40)
+            .map_err(|e| bad(&e))?
+            .critical_speed_m_s;
+        rows.push(ProfileRowStudy {
             name,
-            d.equivalent_conicity(3e-3, ConicityMethod::Integration),
+            conicity: d.equivalent_conicity(3e-3, ConicityMethod::Integration),
             flange,
-        ));
+            harmonic,
+            bogie_vc,
+        });
     }
     let c = raildyn::config::load_over(cfg, &["track.rail_inclination_rad=\"1:40\"".into()])
         .map_err(|e| bad(&e.report(None)))?;
