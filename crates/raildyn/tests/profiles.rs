@@ -511,3 +511,98 @@ fn different_left_and_right_sides_mirror_into_each_other() {
     let c = a.row(0.0).unwrap();
     assert!((c.left.contact.rolling_radius_m - c.right.contact.rolling_radius_m).abs() > 1e-4);
 }
+
+#[test]
+fn benchmark_files_are_placed_as_the_generated_profiles() {
+    // SIMPACK's profiles have z down (the wheel file's z is the radius increase), MiniProf's
+    // benchmark rail also y toward the gauge side: turned into raildyn's frames, the benchmark
+    // wheel gives the generated S1002's contact (they differ by 1.6e-6 mm), and the benchmark
+    // rail, in its .prr and .ban copies alike, the generated 60E1 at 1:40's (0.04 mm apart).
+    let (Some(_), Some(_)) = (data("MBench_S1002_v3.prw"), data("MBench_UIC60_v3.prr")) else {
+        return;
+    };
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/profiles");
+    let file = |name: &str| format!("{}", dir.join(name).display());
+    let table = |sets: &[String]| {
+        let mut all = vec![
+            "contact.model=\"profiles\"".to_string(),
+            "track.rail_inclination_rad=\"1:40\"".to_string(),
+            "contact.profile_table_y_max_m=0.006".to_string(),
+            "contact.profile_table_step_m=0.0005".to_string(),
+        ];
+        all.extend_from_slice(sets);
+        raildyn::config::load(None, &all)
+            .unwrap()
+            .profile_table()
+            .unwrap()
+    };
+    use raildyn::contact::ContactGeometry;
+    let generated = table(&[]);
+    let wheel = table(&[format!(
+        "contact.wheel_profile={:?}",
+        file("MBench_S1002_v3.prw")
+    )]);
+    let prr = table(&[format!(
+        "contact.rail_profile={:?}",
+        file("MBench_UIC60_v3.prr")
+    )]);
+    let ban = table(&[format!(
+        "contact.rail_profile={:?}",
+        file("MBench_UIC60_v3.ban")
+    )]);
+    let (mut dw, mut dr, mut db) = (0.0f64, 0.0f64, 0.0f64);
+    for i in -10..=10 {
+        let y = i as f64 * 5e-4;
+        let g = generated.evaluate(y, 0.0).unwrap();
+        let (w, p, b) = (
+            wheel.evaluate(y, 0.0).unwrap(),
+            prr.evaluate(y, 0.0).unwrap(),
+            ban.evaluate(y, 0.0).unwrap(),
+        );
+        dw = dw.max((w.delta_r_m() - g.delta_r_m()).abs());
+        dr = dr.max((p.delta_r_m() - g.delta_r_m()).abs());
+        db = db.max((b.delta_r_m() - p.delta_r_m()).abs());
+    }
+    println!("Δr over ±5 mm: prw wheel {dw:.1e} m, prr rail {dr:.1e} m, ban vs prr {db:.1e} m");
+    // Measured: 9.7e-9 m, 6.3e-5 m, 5.6e-17 m.
+    assert!(dw < 5e-8, "{dw}");
+    assert!(dr < 1e-4, "{dr}");
+    assert!(db < 1e-12, "{db}");
+}
+
+#[test]
+fn profiles_in_the_wrong_frame_are_refused() {
+    let Some(_) = data("RUIC519A.dat") else {
+        return;
+    };
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/profiles");
+    let err = |key: &str, name: &str| {
+        raildyn::config::load(
+            None,
+            &[
+                "contact.model=\"profiles\"".into(),
+                format!(
+                    "contact.{key}={:?}",
+                    format!("{}", dir.join(name).display())
+                ),
+            ],
+        )
+        .unwrap()
+        .profile_wheelset()
+        .unwrap_err()
+        .to_string()
+    };
+    // A wheel given as the rail, a rail given as the wheel.
+    let e = err("rail_profile", "RUIC519A.dat");
+    assert!(
+        e.starts_with("contact.rail_profile: ") && e.contains("not a rail head"),
+        "{e}"
+    );
+    let e = err("wheel_profile", "MBench_UIC60_v3.prr");
+    assert!(
+        e.starts_with("contact.wheel_profile: ") && e.contains("not a wheel"),
+        "{e}"
+    );
+}

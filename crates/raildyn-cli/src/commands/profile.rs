@@ -18,8 +18,9 @@ pub enum Command {
 #[derive(Debug, clap::Args)]
 pub struct ShowArgs {
     /// `s1002` (wheel, UIC 519 frame: S from the tape circle toward the field side, z up),
-    /// `60e1` (rail head, z up from the top), or a file: SIMPACK `.prw`/`.prr`, MiniProf `.ban`,
-    /// or two columns `y z`.
+    /// `60e1` (rail head, z up from the top), or a file: SIMPACK `.prw`/`.prr` (z down in the
+    /// file: shown negated), MiniProf `.ban` (the benchmark rail's y toward the gauge side and z
+    /// down: both negated), or two columns `y z` in raildyn's frame.
     source: String,
     /// Rail inclination for `60e1`, rad or "1:N".
     #[arg(long, default_value = "1:40")]
@@ -27,6 +28,10 @@ pub struct ShowArgs {
     /// Length unit of a plain two-column file.
     #[arg(long, default_value = "mm", value_parser = ["mm", "m"])]
     units: String,
+    /// Smooth the profile (measured data): the RMS deviation in µm that the cubic smoothing
+    /// spline keeps from the points; curvatures are then those of the smoothed curve.
+    #[arg(long, value_name = "UM")]
+    smooth_um: Option<f64>,
     /// Print every n-th point.
     #[arg(long, default_value_t = 10)]
     every: usize,
@@ -57,12 +62,19 @@ fn load(args: &ShowArgs) -> anyhow::Result<Profile> {
                 .unwrap_or("")
                 .to_lowercase();
             let scale = if args.units == "m" { 1.0 } else { 1e-3 };
-            let r = match ext.as_str() {
-                "prw" | "prr" => read::simpack(&text),
-                "ban" => read::miniprof(&text),
-                _ => read::plain(&text, scale),
+            // Into raildyn's frames as the contact model takes them (profile::source): SIMPACK's
+            // z points down, the MiniProf benchmark rail's y toward the gauge side too.
+            let (r, sy, sz) = match ext.as_str() {
+                "prw" | "prr" => (read::simpack(&text), 1.0, -1.0),
+                "ban" => (read::miniprof(&text), -1.0, -1.0),
+                _ => (read::plain(&text, scale), 1.0, 1.0),
             };
-            r.map_err(|e| bad(&e).into())
+            let p = r.map_err(|e| bad(&e))?;
+            if sy == 1.0 && sz == 1.0 {
+                return Ok(p);
+            }
+            let pts: Vec<(f64, f64)> = p.points().map(|(y, z)| (sy * y, sz * z)).collect();
+            Profile::new(&pts).map_err(|e| bad(&e).into())
         }
     }
 }
@@ -74,6 +86,15 @@ pub fn run(cmd: &Command) -> anyhow::Result<()> {
         return Err(UsageError("--every 0: must be at least 1".into()).into());
     }
     let p = load(args)?;
+    let p = match args.smooth_um {
+        Some(um) if !(um > 0.0 && um <= 1000.0) => {
+            return Err(UsageError(format!("--smooth-um {um}: must lie in (0, 1000] µm")).into());
+        }
+        Some(um) => p
+            .smoothed(um * 1e-6)
+            .map_err(|e| UsageError(format!("--smooth-um {um}: {e}")))?,
+        None => p,
+    };
     if let Some(path) = &args.svg {
         let chart = Chart {
             title: format!("profile {}", args.source),
@@ -112,11 +133,13 @@ pub fn run(cmd: &Command) -> anyhow::Result<()> {
         Format::Table => {
             let (a, b) = p.range();
             let mut s = format!(
-                "profile {}: {} points, y from {:.3} to {:.3} mm\n\n",
+                "profile {}: {} points, y from {:.3} to {:.3} mm{}\n\n",
                 args.source,
                 p.points().count(),
                 a * 1e3,
-                b * 1e3
+                b * 1e3,
+                args.smooth_um
+                    .map_or(String::new(), |um| format!(", smoothed to {um} µm RMS"))
             );
             let mut t = Table::new(&["y[mm]", "z[mm]", "dz/dy", "curvature[1/m]"]);
             for r in &rows {

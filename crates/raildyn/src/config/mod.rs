@@ -193,6 +193,14 @@ pub struct Contact {
     /// is taken at 3 mm; real profiles have contact jumps and no slope at the centre).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub linearisation_amplitude_m: Option<f64>,
+    /// Smooth the wheel profiles (both wheels) for measured data: the RMS deviation, m, that
+    /// the cubic smoothing spline keeps from the points (`Profile::smoothed`). Unset: the points
+    /// are interpolated. A few µm suit a MiniProf measurement.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wheel_profile_smoothing_m: Option<f64>,
+    /// The same for the rail profiles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rail_profile_smoothing_m: Option<f64>,
 }
 
 /// The amplitude of the harmonic linearisation of tabulated profiles when
@@ -218,6 +226,8 @@ impl Default for Contact {
             profile_table_y_max_m: 0.010,
             profile_table_step_m: 0.00005,
             linearisation_amplitude_m: None,
+            wheel_profile_smoothing_m: None,
+            rail_profile_smoothing_m: None,
         }
     }
 }
@@ -619,16 +629,42 @@ impl Config {
                     beta: f64,
                     r0: f64|
          -> Result<WheelOnRail, ContactError> {
+            let smooth = |p: profile::Profile, rms: Option<f64>, key: &'static str| match rms {
+                Some(rms) => p.smoothed(rms).map_err(|e| ContactError::Profile {
+                    key,
+                    message: e.to_string(),
+                }),
+                None => Ok(p),
+            };
+            let (wheel_name, rail_name) = (wheel, rail);
             let wheel =
                 profile::source::load(wheel, beta).map_err(|message| ContactError::Profile {
                     key: wheel_key,
                     message,
                 })?;
+            profile::source::check_wheel(&wheel).map_err(|e| ContactError::Profile {
+                key: wheel_key,
+                message: format!("{wheel_name}: {e}"),
+            })?;
+            let wheel = smooth(
+                wheel,
+                c.wheel_profile_smoothing_m,
+                "contact.wheel_profile_smoothing_m",
+            )?;
             let rail =
                 profile::source::load(rail, beta).map_err(|message| ContactError::Profile {
                     key: rail_key,
                     message,
                 })?;
+            profile::source::check_rail(&rail).map_err(|e| ContactError::Profile {
+                key: rail_key,
+                message: format!("{rail_name}: {e}"),
+            })?;
+            let rail = smooth(
+                rail,
+                c.rail_profile_smoothing_m,
+                "contact.rail_profile_smoothing_m",
+            )?;
             let offset =
                 profile::track::centred_offset(&rail, self.track.gauge_m, c.back_to_back_m).ok_or(
                     ContactError::Profile {

@@ -248,6 +248,26 @@ fn validate_contact(c: &Config) -> Result<(), ConfigError> {
             ));
         }
     }
+    for (key, v) in [
+        (
+            "contact.wheel_profile_smoothing_m",
+            k.wheel_profile_smoothing_m,
+        ),
+        (
+            "contact.rail_profile_smoothing_m",
+            k.rail_profile_smoothing_m,
+        ),
+    ] {
+        if let Some(v) = v {
+            if !(v > 0.0 && v <= 1e-3) {
+                return Err(ConfigError::invalid(
+                    key,
+                    v,
+                    "must lie in (0, 1e-3] m (an RMS deviation)",
+                ));
+            }
+        }
+    }
     if let Some(r) = k.rolling_radius_right_m {
         if !(r > 0.1 && r < 1.0) {
             return Err(ConfigError::invalid(

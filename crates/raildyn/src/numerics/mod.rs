@@ -4,4 +4,5 @@ pub mod dense;
 pub mod eigen;
 pub mod elliptic;
 pub mod golden;
+pub mod smoothing;
 pub mod spline;

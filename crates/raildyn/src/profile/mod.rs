@@ -37,6 +37,14 @@ pub enum ProfileError {
         /// z, m.
         z: f64,
     },
+    /// The smoothing cannot reach the asked deviation.
+    #[error(
+        "cannot smooth to an RMS deviation of {rms_m} m: it must be positive and below the deviation of the straight line through the points"
+    )]
+    Smoothing {
+        /// The asked root-mean-square deviation, m.
+        rms_m: f64,
+    },
     /// y not strictly monotone.
     #[error("point {index}: y = {y} m breaks the monotone order of y (a duplicate or a fold)")]
     NotMonotone {
@@ -75,6 +83,17 @@ impl Profile {
         let z: Vec<f64> = pts.iter().map(|p| p.1).collect();
         let spline = CubicSpline::new(&y, &z).ok_or(ProfileError::TooFew(pts.len()))?;
         Ok(Self { y, z, spline })
+    }
+
+    /// The profile smoothed for measured data: the cubic smoothing spline
+    /// (`numerics::smoothing`, Reinsch) whose values stay `rms_m` (root mean square, m) from the
+    /// points, as a new profile through the smoothed values at the same y. A measured profile's
+    /// ripple of a few µm has curvatures far above the profile's own; Hertz needs the latter.
+    pub fn smoothed(&self, rms_m: f64) -> Result<Self, ProfileError> {
+        let (g, _) = crate::numerics::smoothing::smooth_to_rms(&self.y, &self.z, rms_m)
+            .ok_or(ProfileError::Smoothing { rms_m })?;
+        let pts: Vec<(f64, f64)> = self.y.iter().copied().zip(g).collect();
+        Self::new(&pts)
     }
 
     /// The points, y ascending.

@@ -1,5 +1,19 @@
 //! A profile named in a config or on the command line: a built-in (`s1002`, `60e1`) or a file
-//! (SIMPACK `.prw`/`.prr`, MiniProf `.ban`, otherwise two columns `y z` in mm).
+//! (SIMPACK `.prw`/`.prr`, MiniProf `.ban`, otherwise two columns `y z` in mm), turned into
+//! raildyn's frames:
+//!
+//! - wheel: the UIC 519 frame, S from the tape circle toward the field side, z up
+//!   (`r = r0 − z`);
+//! - rail: its inclined local frame, s from the top toward the field side, z up.
+//!
+//! SIMPACK profiles have z pointing down (after their `mirror`/`inversion` flags the benchmark
+//! wheel `MBench_S1002_v3.prw` has y = S and z = the radius increase, the rail
+//! `MBench_UIC60_v3.prr` y toward the field side and z down from the top): z is negated. The
+//! MiniProf rail `MBench_UIC60_v3.ban` is the same rail with y toward the gauge side and z down:
+//! both are negated. Plain two-column files are taken in raildyn's frames (as the UIC 519
+//! reference files `RUIC519*.dat`, `SUIC519A.dat` are). Whatever the source, the result is
+//! checked for the orientation a wheel or a rail must have ([`check_wheel`], [`check_rail`]), so a
+//! file in another convention is refused rather than contacted upside down.
 
 use super::{Profile, read, track};
 use std::path::Path;
@@ -19,18 +33,91 @@ pub fn load(spec: &str, beta: f64) -> Result<Profile, String> {
                 .and_then(|e| e.to_str())
                 .unwrap_or("")
                 .to_lowercase();
-            match ext.as_str() {
-                "prw" | "prr" => read::simpack(&text),
-                "ban" => read::miniprof(&text),
-                _ => read::plain(&text, 1e-3),
-            }
-            .map_err(|e| {
+            let (profile, flip_y, flip_z) = match ext.as_str() {
+                "prw" | "prr" => (read::simpack(&text), false, true),
+                "ban" => (read::miniprof(&text), true, true),
+                _ => (read::plain(&text, 1e-3), false, false),
+            };
+            let profile = profile.map_err(|e| {
                 let e = e.to_string();
                 match e.strip_prefix("line ") {
                     Some(rest) => format!("{}:{rest}", path.display()),
                     None => format!("{}: {e}", path.display()),
                 }
-            })
+            })?;
+            if !(flip_y || flip_z) {
+                return Ok(profile);
+            }
+            let (sy, sz) = (
+                if flip_y { -1.0 } else { 1.0 },
+                if flip_z { -1.0 } else { 1.0 },
+            );
+            let pts: Vec<(f64, f64)> = profile.points().map(|(y, z)| (sy * y, sz * z)).collect();
+            Profile::new(&pts).map_err(|e| format!("{}: {e}", path.display()))
         }
     }
+}
+
+/// Checks that `p` is a wheel in the UIC 519 frame: the flange tip (its deepest point, the
+/// largest radius, z most negative) lies on the flange side, S < 0, inside the profile (the
+/// flange back beyond it), at least 10 mm below the tape circle (S1002's flange is 28 mm deep,
+/// worn flanges some 25 mm).
+pub fn check_wheel(p: &Profile) -> Result<(), String> {
+    let (deep_s, deep_z) = p.points().fold(
+        (0.0, f64::INFINITY),
+        |m, (s, z)| if z < m.1 { (s, z) } else { m },
+    );
+    let high_z = p.points().fold(f64::NEG_INFINITY, |m, (_, z)| m.max(z));
+    let (a, _) = p.range();
+    // The flange tip inside the profile (the flange back rises again beyond it), not at its
+    // end as the flank of a rail head would be.
+    if deep_z < -0.010 && deep_s < 0.0 && deep_s > a + 0.001 {
+        return Ok(());
+    }
+    Err(format!(
+        "this is not a wheel in raildyn's frame (S from the tape circle toward the field side, z \
+         up, the flange tip at S < 0 inside the profile and z < −10 mm): its lowest point is z = \
+         {:.1} mm at S = {:.1} mm, its highest z = {:.1} mm{}",
+        deep_z * 1e3 + 0.0,
+        deep_s * 1e3 + 0.0,
+        high_z * 1e3 + 0.0,
+        if high_z > 0.010 {
+            " (z down? negate it)"
+        } else if deep_z < -0.010 && deep_s > 0.0 {
+            " (mirrored? negate S)"
+        } else if deep_s <= a + 0.001 {
+            " (the lowest point is the profile's end: a rail head?)"
+        } else {
+            ""
+        }
+    ))
+}
+
+/// Checks that `p` is a rail head with z up: its highest point inside, both ends at least 5 mm
+/// below it (the head falls away to the gauge and field sides).
+pub fn check_rail(p: &Profile) -> Result<(), String> {
+    let (top_s, top_z) =
+        p.points().fold(
+            (0.0, f64::NEG_INFINITY),
+            |m, (s, z)| if z > m.1 { (s, z) } else { m },
+        );
+    let (a, b) = p.range();
+    let end = |s: f64| p.eval(s).map_or(f64::NAN, |e| e.0);
+    if top_z - end(a) >= 0.005 && top_z - end(b) >= 0.005 {
+        return Ok(());
+    }
+    let low_z = p.points().fold(f64::INFINITY, |m, (_, z)| m.min(z));
+    Err(format!(
+        "this is not a rail head with z up (its top inside, both ends at least 5 mm lower): the \
+         highest point z = {:.1} mm lies at s = {:.1} mm of {:.1} … {:.1} mm{}",
+        top_z * 1e3 + 0.0,
+        top_s * 1e3 + 0.0,
+        a * 1e3 + 0.0,
+        b * 1e3 + 0.0,
+        if low_z < top_z - 0.005 && (end(a) > low_z + 0.005 || end(b) > low_z + 0.005) {
+            " (z down? negate it)"
+        } else {
+            ""
+        }
+    ))
 }
