@@ -5,6 +5,8 @@
 use raildyn::analysis::curving::{CurveCase, CurvingError, CurvingResult};
 use raildyn::config::{Config, load};
 
+mod common;
+
 fn config(sets: &[&str]) -> Config {
     let owned: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     load(None, &owned).unwrap()
@@ -27,17 +29,11 @@ fn textbook(primary: &[&str]) -> CurvingResult {
         "contact.equivalent_conicity=0.15",
         "wheelset.rolling_radius_m=0.45",
         "wheelset.contact_half_distance_m=0.75",
-        "creep.coefficients=given",
-        "creep.f11_n=1e7",
-        "creep.f22_n=1e7",
-        "creep.f23_n_m=0",
-        "creep.f33_n_m2=0",
-        "effects.gravitational_stiffness=false",
-        "effects.spin_creep=false",
         "track.curve_radius_m=1000",
         "bogie.half_wheelbase_m=1.25",
         "secondary.longitudinal_stiffness_n_m=0",
     ];
+    sets.extend_from_slice(&common::TEXTBOOK_CREEP);
     sets.extend_from_slice(primary);
     let c = config(&sets);
     let m = c.curving_model().unwrap();
@@ -360,15 +356,9 @@ fn paper_figure_sweeps_cover_the_paper_ranges() {
 fn profiles(extra: &[&str]) -> (Config, Result<CurvingResult, CurvingError>) {
     let mut sets = vec![
         "contact.model=profiles",
-        "creep.coefficients=given",
-        "creep.f11_n=1e7",
-        "creep.f22_n=1e7",
-        "creep.f23_n_m=0",
-        "creep.f33_n_m2=0",
-        "effects.gravitational_stiffness=false",
-        "effects.spin_creep=false",
         "secondary.longitudinal_stiffness_n_m=0",
     ];
+    sets.extend_from_slice(&common::TEXTBOOK_CREEP);
     sets.extend_from_slice(extra);
     let c = config(&sets);
     let m = c.curving_model().unwrap();

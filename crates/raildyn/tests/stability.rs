@@ -6,6 +6,8 @@ use raildyn::study::paper_stability::{
     PAPER_CONICITIES, PAPER_LOADS_KG, TABLE1_BETA_RAD, TABLE1_VC_M_S, critical_speed_vs_inclination,
 };
 
+mod common;
+
 fn config(sets: &[&str]) -> Config {
     let owned: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     load(None, &owned).unwrap()
@@ -21,15 +23,8 @@ fn textbook(extra: &[&str]) -> Config {
         "wheelset.contact_half_distance_m=0.75",
         "wheelset.mass_kg=1813",
         "wheelset.yaw_inertia_kg_m2=1120",
-        "creep.coefficients=given",
-        "creep.f11_n=1e7",
-        "creep.f22_n=1e7",
-        "creep.f23_n_m=0",
-        "creep.f33_n_m2=0",
-        "effects.gravitational_stiffness=false",
-        "effects.spin_creep=false",
-        "effects.gyroscopic=false",
     ];
+    s.extend_from_slice(&common::TEXTBOOK_CREEP);
     s.extend_from_slice(extra);
     config(&s)
 }
@@ -333,21 +328,15 @@ fn profiles_restrained_wheelset_matches_the_closed_form_at_the_harmonic_conicity
     // table's nodes) of the table's Δr and 2ψ: independent of `CentredContact::harmonic`.
     use raildyn::contact::ContactGeometry;
     use raildyn::contact::conicity::{ConicityMethod, DeltaR};
-    let c = config(&[
+    let mut sets = vec![
         "contact.model=profiles",
         "track.rail_inclination_rad=\"1:40\"",
         "wheelset.load_kg=0",
-        "creep.coefficients=given",
-        "creep.f11_n=1e7",
-        "creep.f22_n=1e7",
-        "creep.f23_n_m=0",
-        "creep.f33_n_m2=0",
-        "effects.gravitational_stiffness=false",
-        "effects.spin_creep=false",
-        "effects.gyroscopic=false",
         "restraint.lateral_stiffness_n_m=1e6",
         "restraint.yaw_stiffness_n_m_rad=2e6",
-    ]);
+    ];
+    sets.extend_from_slice(&common::TEXTBOOK_CREEP);
+    let c = config(&sets);
     let table = c.profile_table().unwrap();
     let mut dr = Vec::new();
     let mut roll = Vec::new();
