@@ -67,20 +67,27 @@ pub fn check_wheel(p: &Profile) -> Result<(), String> {
         (0.0, f64::INFINITY),
         |m, (s, z)| if z < m.1 { (s, z) } else { m },
     );
-    let high_z = p.points().fold(f64::NEG_INFINITY, |m, (_, z)| m.max(z));
-    let (a, _) = p.range();
-    // The flange tip inside the profile (the flange back rises again beyond it), not at its
-    // end as the flank of a rail head would be.
-    if deep_z < -0.010 && deep_s < 0.0 && deep_s > a + 0.001 {
+    let (high_s, high_z) =
+        p.points().fold(
+            (0.0, f64::NEG_INFINITY),
+            |m, (s, z)| if z > m.1 { (s, z) } else { m },
+        );
+    let (a, b) = p.range();
+    // The flange tip inside the profile (the flange back rises again beyond it), or, for a
+    // profile cut at the flange tip, the highest point at the field side's end (the tread falls
+    // toward the chamfer, S1002's to z = +2.6 mm at S = 60 mm): a rail head has its deepest
+    // point at an end and its highest inside.
+    if deep_z < -0.010 && deep_s < 0.0 && (deep_s > a + 0.001 || high_s > b - 0.005) {
         return Ok(());
     }
     Err(format!(
         "this is not a wheel in raildyn's frame (S from the tape circle toward the field side, z \
-         up, the flange tip at S < 0 inside the profile and z < −10 mm): its lowest point is z = \
-         {:.1} mm at S = {:.1} mm, its highest z = {:.1} mm{}",
-        deep_z * 1e3 + 0.0,
-        deep_s * 1e3 + 0.0,
-        high_z * 1e3 + 0.0,
+         up, the flange tip at S < 0 and z < −10 mm, the tread falling toward the field side): \
+         its lowest point is z = {} mm at S = {} mm, its highest z = {} mm at S = {} mm{}",
+        mm(deep_z),
+        mm(deep_s),
+        mm(high_z),
+        mm(high_s),
         if high_z > 0.010 {
             " (z down? negate it)"
         } else if deep_z < -0.010 && deep_s > 0.0 {
@@ -93,8 +100,9 @@ pub fn check_wheel(p: &Profile) -> Result<(), String> {
     ))
 }
 
-/// Checks that `p` is a rail head with z up: its highest point inside, both ends at least 5 mm
-/// below it (the head falls away to the gauge and field sides).
+/// Checks that `p` is a rail head with z up: its highest point inside, the gauge side's end
+/// (s < 0) at least 5 mm below it (the gauge point lies 14 mm down) and the field side's end
+/// below it too (a profile may stop on the crown's field side).
 pub fn check_rail(p: &Profile) -> Result<(), String> {
     let (top_s, top_z) =
         p.points().fold(
@@ -103,21 +111,27 @@ pub fn check_rail(p: &Profile) -> Result<(), String> {
         );
     let (a, b) = p.range();
     let end = |s: f64| p.eval(s).map_or(f64::NAN, |e| e.0);
-    if top_z - end(a) >= 0.005 && top_z - end(b) >= 0.005 {
+    if top_z - end(a) >= 0.005 && top_z - end(b) >= 0.0005 {
         return Ok(());
     }
     let low_z = p.points().fold(f64::INFINITY, |m, (_, z)| m.min(z));
     Err(format!(
-        "this is not a rail head with z up (its top inside, both ends at least 5 mm lower): the \
-         highest point z = {:.1} mm lies at s = {:.1} mm of {:.1} … {:.1} mm{}",
-        top_z * 1e3 + 0.0,
-        top_s * 1e3 + 0.0,
-        a * 1e3 + 0.0,
-        b * 1e3 + 0.0,
+        "this is not a rail head with z up (its top inside, the gauge side's end at least 5 mm lower, the field side's lower too): the \
+         highest point z = {} mm lies at s = {} mm of {} … {} mm{}",
+        mm(top_z),
+        mm(top_s),
+        mm(a),
+        mm(b),
         if low_z < top_z - 0.005 && (end(a) > low_z + 0.005 || end(b) > low_z + 0.005) {
-            " (z down? negate it)"
+            " (z down, or a wheel profile?)"
         } else {
             ""
         }
     ))
+}
+
+/// A length in mm to 0.1 mm, without the sign of a negative zero.
+fn mm(v: f64) -> String {
+    let s = format!("{:.1}", v * 1e3);
+    if s == "-0.0" { "0.0".into() } else { s }
 }
