@@ -606,3 +606,38 @@ fn profiles_in_the_wrong_frame_are_refused() {
         "{e}"
     );
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// The segmented table answers any shift with a contact or an error, never a panic or a
+    /// NaN inside its range; smoothing any finite profile returns a profile or an error.
+    #[test]
+    fn table_and_smoothing_never_panic(
+        y in prop_oneof![-0.02f64..0.02, Just(f64::NAN), Just(f64::INFINITY), Just(0.0)],
+        yaw in -0.01f64..0.01,
+        pts in proptest::collection::vec((-50.0f64..50.0, -30.0f64..30.0), 0..40),
+        rms in prop_oneof![0.0f64..1e-3, Just(-1.0), Just(f64::NAN)],
+    ) {
+        use raildyn::contact::ContactGeometry;
+        use std::sync::OnceLock;
+        static TABLE: OnceLock<raildyn::contact::profile_wheelset::ContactTable> = OnceLock::new();
+        let table = TABLE.get_or_init(|| {
+            raildyn::config::load(None, &["contact.model=\"profiles\"".into(), "track.rail_inclination_rad=\"1:40\"".into()])
+                .unwrap()
+                .profile_table()
+                .unwrap()
+        });
+        if let Ok(c) = table.evaluate(y, yaw) {
+            prop_assert!(c.left.rolling_radius_m.is_finite() && c.right.contact_angle_rad.is_finite());
+        }
+        let mut pts: Vec<(f64, f64)> = pts.into_iter().map(|(a, b)| (a * 1e-3, b * 1e-3)).collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        pts.dedup_by(|a, b| a.0 == b.0);
+        if let Ok(p) = raildyn::profile::Profile::new(&pts) {
+            if let Ok(s) = p.smoothed(rms) {
+                prop_assert_eq!(s.points().count(), p.points().count());
+            }
+        }
+    }
+}
