@@ -13,6 +13,7 @@
 pub mod conical;
 pub mod conicity;
 pub mod profile_search;
+pub mod profile_table;
 pub mod profile_wheelset;
 pub mod two_arc;
 pub mod two_arc_exact;
