@@ -885,3 +885,22 @@ fn stability_and_curving_run_on_profiles() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("contact.linearisation_amplitude_m"));
 }
+
+#[test]
+fn profile_contact_with_yaw_says_it_is_first_order() {
+    // The profile search has no yaw: the CSV (computed per shift) refuses it, the table says
+    // what the yaw does in it.
+    let base = [
+        "contact",
+        "--set",
+        "contact.model=profiles",
+        "--yaw-rad",
+        "0.005",
+    ];
+    let o = raildyn(&[&base[..], &["--format", "csv"]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no yaw"), "{}", stderr(&o));
+    let o = raildyn(&[&base[..], &["--y-max-mm", "1"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("yaw to first order only"));
+}

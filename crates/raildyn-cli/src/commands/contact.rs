@@ -184,6 +184,15 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
             s.push('\n');
             s
         }
+        Format::Csv if profile_table.is_some() && yaw != 0.0 => {
+            return Err(UsageError(format!(
+                "--yaw-rad {yaw} with contact.model = \"profiles\": the CSV is computed per shift \
+                 by the profile search, which has no yaw; the table and JSON formats give the \
+                 interpolated geometry with yaw to first order (the longitudinal contact \
+                 positions X = ∓α(e − r·tan δ), radii and angles at zero yaw)"
+            ))
+            .into());
+        }
         Format::Csv if profile_table.is_some() => profile_csv(&cfg, &ys)?,
         Format::Csv => csv(&rows),
         Format::Table => table(
@@ -322,7 +331,7 @@ fn table(
             "contact model profiles: wheel {} on rail {}, β = {beta:.5} rad, gauge {} m, \
              back-to-back {} m, r0 = {} m, yaw {yaw} rad\n\
              centre: δ0 = {:.5} rad   dΔr/dy/2 = {:.5}   dψ/dy = {:.5} rad/m   R = {radius}\n\
-             (rigid contact with roll, a table over ±{} mm at {} mm, interpolated)\n\n",
+             (rigid contact with roll, a table over ±{} mm at {} mm, interpolated){}\n\n",
             c.wheel_profile,
             c.rail_profile,
             cfg.track.gauge_m,
@@ -333,6 +342,12 @@ fn table(
             k.roll_coefficient,
             c.profile_table_y_max_m * 1e3,
             c.profile_table_step_m * 1e3,
+            if yaw != 0.0 {
+                "\n(yaw to first order only: it moves the contacts longitudinally, X = ∓α(e − r·tan δ); \
+                 radii, angles and roll are those at zero yaw)"
+            } else {
+                ""
+            },
         );
         {
             let jumps: Vec<String> = table
