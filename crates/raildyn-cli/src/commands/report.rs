@@ -756,10 +756,9 @@ fn profile_study(cfg: &raildyn::config::Config) -> anyhow::Result<ProfileStudy> 
             ],
         )
         .map_err(|e| bad(&e.report(None)))?;
-        let harmonic = with_roll.centred_contact().map_err(|e| bad(&e))?.conicity;
+        let (centre, coefficients) = with_roll.linearisation().map_err(|e| bad(&e))?;
         let bogie_vc = with_roll
-            .stability_system(StabilityModel::Bogie)
-            .map_err(|e| bad(&e))?
+            .stability_system_of(StabilityModel::Bogie, &centre, &coefficients)
             .critical_speed(1.0, 300.0, 40)
             .map_err(|e| bad(&e))?
             .critical_speed_m_s;
@@ -767,7 +766,7 @@ fn profile_study(cfg: &raildyn::config::Config) -> anyhow::Result<ProfileStudy> 
             name,
             conicity: d.equivalent_conicity(3e-3, ConicityMethod::Integration),
             flange,
-            harmonic,
+            harmonic: centre.conicity,
             bogie_vc,
         });
     }

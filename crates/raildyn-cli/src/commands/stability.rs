@@ -95,9 +95,8 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     if !(2..=100_000).contains(&args.grid) {
         return Err(UsageError(format!("--grid {}: must lie in 2 … 100 000", args.grid)).into());
     }
-    let system = cfg
-        .stability_system(model)
-        .map_err(|e| UsageError(e.to_string()))?;
+    let (centre, coefficients) = cfg.linearisation().map_err(|e| UsageError(e.to_string()))?;
+    let system = cfg.stability_system_of(model, &centre, &coefficients);
     if let Some(n) = args.root_locus {
         if !(2..=100_000).contains(&n) {
             return Err(UsageError(format!("--root-locus {n}: must lie in 2 … 100 000")).into());
@@ -132,20 +131,14 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         .map(|(a, b)| [a, b])
         .collect();
     let modes = system.modes(v).map_err(usage)?;
-    let linearisation = match cfg.linearisation_amplitude_m() {
-        Some(a) => {
-            let k = cfg
-                .centred_contact()
-                .map_err(|e| UsageError(e.to_string()))?;
-            Some(Linearisation {
-                amplitude_m: a,
-                equivalent_conicity: k.conicity,
-                roll_coefficient_rad_m: k.roll_coefficient,
-                contact_angle_slope_rad_m: k.contact_angle_slope,
-            })
-        }
-        None => None,
-    };
+    let linearisation = cfg
+        .linearisation_amplitude_m()
+        .map(|amplitude_m| Linearisation {
+            amplitude_m,
+            equivalent_conicity: centre.conicity,
+            roll_coefficient_rad_m: centre.roll_coefficient,
+            contact_angle_slope_rad_m: centre.contact_angle_slope,
+        });
     let report = Report {
         model: args.model.clone(),
         critical_speed_m_s: crit.critical_speed_m_s,

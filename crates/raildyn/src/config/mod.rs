@@ -900,11 +900,30 @@ impl Config {
     /// centre, or by harmonic linearisation at `contact.linearisation_amplitude_m` (always for
     /// profiles, at 3 mm unless set).
     pub fn centred_contact(&self) -> Result<CentredContact, ContactError> {
-        let geometry = self.contact_geometry()?;
+        self.centred_contact_of(self.contact_geometry()?.as_ref())
+    }
+
+    /// [`Config::centred_contact`] of a geometry already built from this config.
+    fn centred_contact_of(
+        &self,
+        geometry: &dyn ContactGeometry,
+    ) -> Result<CentredContact, ContactError> {
         match self.linearisation_amplitude_m() {
-            Some(a) => CentredContact::harmonic(geometry.as_ref(), a),
-            None => CentredContact::from_geometry(geometry.as_ref()),
+            Some(a) => CentredContact::harmonic(geometry, a),
+            None => CentredContact::from_geometry(geometry),
         }
+    }
+
+    /// What the linear models take from the contact: the centred contact and the centred creep
+    /// coefficients, from one build of the geometry (a profile table is the costly part).
+    pub fn linearisation(
+        &self,
+    ) -> Result<(CentredContact, crate::creep::CreepCoefficients), ModelError> {
+        let geometry = self.contact_geometry()?;
+        Ok((
+            self.centred_contact_of(geometry.as_ref())?,
+            self.creep_coefficients_of(geometry.as_ref())?,
+        ))
     }
 
     /// The amplitude of the harmonic linearisation in use, m (`None`: centred derivatives).
@@ -920,11 +939,20 @@ impl Config {
     pub fn centred_creep_coefficients(
         &self,
     ) -> Result<crate::creep::CreepCoefficients, ModelError> {
-        let c = &self.creep;
-        if c.coefficients == CreepCoefficients::Given {
+        if self.creep.coefficients == CreepCoefficients::Given {
             return Ok(self.given_coefficients());
         }
-        let geometry = self.contact_geometry()?;
+        self.creep_coefficients_of(self.contact_geometry()?.as_ref())
+    }
+
+    /// [`Config::centred_creep_coefficients`] on a geometry already built from this config.
+    fn creep_coefficients_of(
+        &self,
+        geometry: &dyn ContactGeometry,
+    ) -> Result<crate::creep::CreepCoefficients, ModelError> {
+        if self.creep.coefficients == CreepCoefficients::Given {
+            return Ok(self.given_coefficients());
+        }
         let centre = geometry.evaluate(0.0, 0.0)?;
         let k = centre.left.curvatures.ok_or(CreepError::Invalid {
             name: "contact curvature",
@@ -942,9 +970,18 @@ impl Config {
         &self,
         coefficients: &crate::creep::CreepCoefficients,
     ) -> Result<WheelsetMatrices, ModelError> {
+        Ok(self.wheelset_matrices_of(&self.centred_contact()?, coefficients))
+    }
+
+    /// The wheelset's linear matrices about `centre` with the given coefficients.
+    fn wheelset_matrices_of(
+        &self,
+        centre: &CentredContact,
+        coefficients: &crate::creep::CreepCoefficients,
+    ) -> WheelsetMatrices {
         let w = &self.wheelset;
-        Ok(wheelset_matrices(
-            &self.centred_contact()?,
+        wheelset_matrices(
+            centre,
             &WheelsetInertia {
                 mass_kg: w.mass_kg,
                 roll_inertia_kg_m2: w.roll_inertia_kg_m2,
@@ -958,13 +995,13 @@ impl Config {
                 spin_creep: self.effects.spin_creep,
                 gyroscopic: self.effects.gyroscopic,
             },
-        ))
+        )
     }
 
     /// The linear system of a stability model.
     pub fn stability_system(&self, model: StabilityModel) -> Result<LinearSystem, ModelError> {
-        let f = self.centred_creep_coefficients()?;
-        self.stability_system_with(model, &f)
+        let (centre, f) = self.linearisation()?;
+        Ok(self.stability_system_of(model, &centre, &f))
     }
 
     /// [`Config::stability_system`] with the creep coefficients given.
@@ -973,8 +1010,19 @@ impl Config {
         model: StabilityModel,
         f: &crate::creep::CreepCoefficients,
     ) -> Result<LinearSystem, ModelError> {
-        let ws = self.wheelset_matrices_with(f)?;
-        Ok(match model {
+        Ok(self.stability_system_of(model, &self.centred_contact()?, f))
+    }
+
+    /// [`Config::stability_system`] about a centred contact and with creep coefficients already
+    /// at hand ([`Config::linearisation`]).
+    pub fn stability_system_of(
+        &self,
+        model: StabilityModel,
+        centre: &CentredContact,
+        f: &crate::creep::CreepCoefficients,
+    ) -> LinearSystem {
+        let ws = self.wheelset_matrices_of(centre, f);
+        match model {
             StabilityModel::FreeWheelset | StabilityModel::RestrainedWheelset => {
                 let mut s = LinearSystem::zeros(&["wheelset lateral", "wheelset yaw"]);
                 s.add_wheelset(0, 1, &ws);
@@ -1025,10 +1073,8 @@ impl Config {
                 );
                 s
             }
-            StabilityModel::Vehicle => {
-                self.vehicle_system(&ws, self.centred_contact()?.roll_coefficient)
-            }
-        })
+            StabilityModel::Vehicle => self.vehicle_system(&ws, centre.roll_coefficient),
+        }
     }
 
     /// The 17-DOF vehicle (docs/model.md §6.2).
