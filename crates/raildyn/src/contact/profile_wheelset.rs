@@ -268,19 +268,8 @@ impl ProfileWheelset {
         let mut best = (f64::MAX, 0usize);
         gaps.clear();
         gaps.resize(n, f64::MAX);
-        let (lo, hi) = side.rail.range();
-        let cy = sigma * y - side.y_rail;
         for (k, (g, &(s, zw))) in gaps.iter_mut().zip(&side.samples).enumerate() {
-            // gap_at, with the rail's range tested before its spline is touched.
-            let (lateral, bz) = (self.e_w + s, zw - side.r0);
-            let u = cy + lateral * cp - sigma * bz * sp;
-            if !(u >= lo && u <= hi) {
-                continue;
-            }
-            let Some(zr) = side.rail.height(u) else {
-                continue;
-            };
-            *g = sigma * lateral * sp + bz * cp - (zr - self.r_ref);
+            *g = self.gap_at(sigma, y, sp, cp, s, zw).unwrap_or(f64::MAX);
             // The last of equal gaps, as a local minimum is defined.
             if *g <= best.0 && *g != f64::MAX {
                 best = (*g, k);
@@ -296,10 +285,11 @@ impl ProfileWheelset {
     }
 
     /// The minimum between the neighbours of sample k (`g`: the gaps of samples k − 1, k, k + 1):
-    /// `(S*, gap*)`, the gap no deeper than the sample's. Newton on dg/dS = 0 from the sample, with the splines' derivatives (a root
-    /// of the slope is found to ~1e-13 m, where a search on the gap's value stalls at its
-    /// round-off, ~1e-8 m in close conformity); golden section where the gap is not convex or a
-    /// step leaves the neighbours' interval.
+    /// `(S*, gap*)`, the gap no deeper than the sample's. Newton on dg/dS = 0 from the vertex of
+    /// the three samples' parabola, with the splines' derivatives (a root of the slope is found
+    /// to ~1e-13 m, where a search on the gap's value stalls at its round-off, ~1e-8 m in close
+    /// conformity); golden section where the gap is not convex or a step leaves the neighbours'
+    /// interval.
     #[allow(clippy::too_many_arguments)]
     fn refine(&self, sigma: f64, y: f64, sp: f64, cp: f64, k: usize, g: [f64; 3]) -> (f64, f64) {
         let side = self.side(sigma);
