@@ -4,7 +4,7 @@ use super::read_text;
 use crate::UsageError;
 use crate::output::{Format, Table, emit};
 use crate::plot::{Chart, Series, svg};
-use raildyn::profile::{Profile, read, track};
+use raildyn::profile::{Profile, track};
 use std::path::PathBuf;
 
 /// `raildyn profile …`.
@@ -62,19 +62,8 @@ fn load(args: &ShowArgs) -> anyhow::Result<Profile> {
                 .unwrap_or("")
                 .to_lowercase();
             let scale = if args.units == "m" { 1.0 } else { 1e-3 };
-            // Into raildyn's frames as the contact model takes them (profile::source): SIMPACK's
-            // z points down, the MiniProf benchmark rail's y toward the gauge side too.
-            let (r, sy, sz) = match ext.as_str() {
-                "prw" | "prr" => (read::simpack(&text), 1.0, -1.0),
-                "ban" => (read::miniprof(&text), -1.0, -1.0),
-                _ => (read::plain(&text, scale), 1.0, 1.0),
-            };
-            let p = r.map_err(|e| bad(&e))?;
-            if sy == 1.0 && sz == 1.0 {
-                return Ok(p);
-            }
-            let pts: Vec<(f64, f64)> = p.points().map(|(y, z)| (sy * y, sz * z)).collect();
-            Profile::new(&pts).map_err(|e| bad(&e).into())
+            // In raildyn's frames, as the contact model takes them.
+            raildyn::profile::source::parse(&text, &ext, scale).map_err(|e| bad(&e).into())
         }
     }
 }

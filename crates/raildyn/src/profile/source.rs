@@ -33,29 +33,32 @@ pub fn load(spec: &str, beta: f64) -> Result<Profile, String> {
                 .and_then(|e| e.to_str())
                 .unwrap_or("")
                 .to_lowercase();
-            let (profile, flip_y, flip_z) = match ext.as_str() {
-                "prw" | "prr" => (read::simpack(&text), false, true),
-                "ban" => (read::miniprof(&text), true, true),
-                _ => (read::plain(&text, 1e-3), false, false),
-            };
-            let profile = profile.map_err(|e| {
+            parse(&text, &ext, 1e-3).map_err(|e| {
                 let e = e.to_string();
                 match e.strip_prefix("line ") {
                     Some(rest) => format!("{}:{rest}", path.display()),
                     None => format!("{}: {e}", path.display()),
                 }
-            })?;
-            if !(flip_y || flip_z) {
-                return Ok(profile);
-            }
-            let (sy, sz) = (
-                if flip_y { -1.0 } else { 1.0 },
-                if flip_z { -1.0 } else { 1.0 },
-            );
-            let pts: Vec<(f64, f64)> = profile.points().map(|(y, z)| (sy * y, sz * z)).collect();
-            Profile::new(&pts).map_err(|e| format!("{}: {e}", path.display()))
+            })
         }
     }
+}
+
+/// A profile file's text read by its (lower-case) extension — `prw`/`prr` SIMPACK, `ban`
+/// MiniProf, anything else two columns in units of `metres_per_unit` — and turned into
+/// raildyn's frames (module documentation: SIMPACK's z negated, the MiniProf rail's y and z).
+pub fn parse(
+    text: &str,
+    extension: &str,
+    metres_per_unit: f64,
+) -> Result<Profile, read::ReadError> {
+    let (profile, sy, sz) = match extension {
+        "prw" | "prr" => (read::simpack(text)?, 1.0, -1.0),
+        "ban" => (read::miniprof(text)?, -1.0, -1.0),
+        _ => return read::plain(text, metres_per_unit),
+    };
+    let pts: Vec<(f64, f64)> = profile.points().map(|(y, z)| (sy * y, sz * z)).collect();
+    Ok(Profile::new(&pts)?)
 }
 
 /// Checks that `p` is a wheel in the UIC 519 frame: the flange tip (its deepest point, the
