@@ -28,17 +28,21 @@ struct Segment {
     /// First and last shift, m.
     lo: f64,
     hi: f64,
-    /// One spline per column; a segment of one row holds that row.
-    columns: Result<Vec<CubicSpline>, [f64; COLUMNS]>,
+    columns: Columns,
+}
+
+/// A segment's values: one spline per column, or the row itself for a segment of one row.
+#[derive(Debug, Clone)]
+enum Columns {
+    Splines(Vec<CubicSpline>),
+    Row([f64; COLUMNS]),
 }
 
 impl Segment {
     fn value(&self, j: usize, y: f64) -> f64 {
         match &self.columns {
-            Ok(c) => c[j]
-                .eval(y.clamp(self.lo, self.hi))
-                .map_or(f64::NAN, |v| v.0),
-            Err(row) => row[j],
+            Columns::Splines(c) => c[j].value(y.clamp(self.lo, self.hi)).unwrap_or(f64::NAN),
+            Columns::Row(row) => row[j],
         }
     }
 }
@@ -295,7 +299,7 @@ impl ContactTable {
         for end in cuts.iter().copied().chain([out.len()]) {
             let part = &out[start..end];
             let columns = if part.len() == 1 {
-                Err(part[0].row)
+                Columns::Row(part[0].row)
             } else {
                 let x: Vec<f64> = part.iter().map(|n| n.y).collect();
                 (0..COLUMNS)
@@ -308,7 +312,7 @@ impl ContactTable {
                         })
                     })
                     .collect::<Result<Vec<_>, _>>()
-                    .map(Ok)?
+                    .map(Columns::Splines)?
             };
             segments.push(Segment {
                 lo: part[0].y,

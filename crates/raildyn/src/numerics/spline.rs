@@ -89,10 +89,8 @@ impl CubicSpline {
     /// The value alone, the number [`CubicSpline::eval`] gives.
     #[inline]
     pub fn value(&self, x: f64) -> Option<f64> {
-        let i = self.locate(x)?;
-        let [a, b, c, e] = self.coef[i];
-        let d = x - self.x[i];
-        Some(a + d * (b + d * (c + d * e)))
+        // The derivatives of the inlined cubic are not computed when unused.
+        self.locate(x).map(|i| self.eval_in(i, x).0)
     }
 
     /// The knot interval i of x: `x_i ≤ x < x_{i+1}`, or an end interval at the ends.
