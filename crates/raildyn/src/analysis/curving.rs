@@ -22,13 +22,16 @@ use serde::Serialize;
 pub const GRAVITY_M_S2: f64 = 9.80665;
 
 const N_UNKNOWNS: usize = 12;
-/// A contact angle above this is on the flange, rad: 0.5 (29°), above the tread and flange-root
-/// angles of worn and new treads (S1002: the tread's sections reach 0.3 rad before the root
-/// radius turns to the 70° flank, 1.22 rad).
+/// A contact angle above this is on the flange, rad: 0.5 (29°), a convention. On S1002/60E1
+/// (1435/1360) the contact angles up to |y| = 4 mm stay at or below 0.26 rad (0.10 at 1:40, 0.01
+/// at 1:20, 0.26 at 1:∞ past its 3.7 mm jump); the angle passes 0.5 rad on the flange root
+/// radius at y = 6.1–6.3 mm (from 0.47–0.49 to 0.51–0.54 rad within one 0.05 mm step at 1:40,
+/// 1:20 and 1:∞, `raildyn contact`), before the jump onto the 70° flank (1.22 rad).
 const FLANGE_CONTACT_ANGLE_RAD: f64 = 0.5;
 /// A wheelset whose last iterate lies this close to a jump of the contact point is taken to
-/// settle at the jump, m: 0.2 mm, where the line search stalls when the lateral force changes
-/// sign across the jump (seen 0.02–0.1 mm from it on S1002/60E1).
+/// settle at the jump, m: 0.2 mm. Where the lateral force changes sign across a jump the last
+/// iterates of S1002/60E1 stayed within 3 µm of it (0.226 mm at 1:40, 3.715 mm at 1:∞, 6.040
+/// mm at 1:20); the margin leaves room for coarser tables and other profiles.
 const AT_JUMP_M: f64 = 2e-4;
 const MAX_ITERATIONS: usize = 100;
 /// Convergence: largest scaled residual (forces over the axle load, moments over axle load × e0).
