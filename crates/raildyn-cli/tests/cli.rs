@@ -844,6 +844,8 @@ fn stability_and_curving_run_on_profiles() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["linearisation"]["amplitude_m"].as_f64(), Some(0.003));
     let g = v["linearisation"]["equivalent_conicity"].as_f64().unwrap();
+    // 0.178567, checked against EN 15302 Annex C on the table's Δr (0.178555) in
+    // tests/stability.rs of the library.
     assert!((g - 0.1786).abs() < 1e-3, "{g}");
     assert!(v["critical_speed_m_s"].as_f64().unwrap() > 10.0);
     // Curving where a wheelset would need two-point contact: one line naming the jump.

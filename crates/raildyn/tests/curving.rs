@@ -393,6 +393,8 @@ fn free_wheelsets_on_profiles_roll_purely() {
             // At 1:20 the tread gives Δr of at most ≈0.4 mm before the flange-root jump at
             // 6.04 mm; pure rolling on Rc = 600 m needs 2·e0·r0/Rc = 1.1 mm: at the jump.
             Err(CurvingError::AtContactJumpFrom { jump_m, .. }) if inc == "1:20" => {
+                // The jump as raildyn's table locates it (`raildyn contact`, docs/VALIDATION.md;
+                // no external reference).
                 assert!((jump_m.abs() - 6.0396e-3).abs() < 1e-6, "{jump_m}");
                 continue;
             }
@@ -433,6 +435,7 @@ fn curving_on_profiles_stops_at_a_contact_jump() {
             radius_m,
         }) => {
             assert_eq!(wheelset, 1);
+            // raildyn's located jump (docs/VALIDATION.md; no external reference).
             assert!((jump_m + 0.226e-3).abs() < 1e-6, "{jump_m}");
             assert!((y_m - jump_m).abs() < 2e-4, "{y_m}");
             assert!(radius_m > 5000.0 && radius_m < 1e5, "{radius_m}");
