@@ -538,43 +538,38 @@ impl CurvingModel {
         };
         let (mut t, mut dt) = (0.0f64, 0.05f64);
         let mut last: Option<CurvingResult> = None;
-        while t < 1.0 {
+        loop {
             let next = (t + dt).min(1.0);
             match self.solve_direct(&at(next), last.as_ref().map(|r| &r.state)) {
+                Ok(r) if next >= 1.0 => return Ok(r),
                 Ok(r) => {
-                    if next >= 1.0 {
-                        return Ok(r);
-                    }
                     (t, dt) = (next, dt * 1.5);
                     last = Some(r);
                 }
                 Err(e) => {
                     dt *= 0.5;
-                    if dt < 1e-4 {
-                        // Stuck: at a jump if a converged wheelset sits next to one.
-                        let jumps = self.geometry.jumps_m();
-                        if let Some(r) = &last {
-                            for (i, w) in r.wheelsets.iter().enumerate() {
-                                if let Some(jump) = nearest_jump(&jumps, w.lateral_m) {
-                                    return Err(CurvingError::AtContactJumpFrom {
-                                        wheelset: i + 1,
-                                        y_m: w.lateral_m,
-                                        jump_m: jump,
-                                        radius_m: at(t).radius_m,
-                                    });
-                                }
-                            }
-                        }
-                        return Err(e);
+                    if dt >= 1e-4 {
+                        continue;
                     }
+                    // Stuck: at a jump if a converged wheelset sits next to one.
+                    let jumps = self.geometry.jumps_m();
+                    let at_jump = last.as_ref().and_then(|r| {
+                        r.wheelsets.iter().enumerate().find_map(|(i, w)| {
+                            nearest_jump(&jumps, w.lateral_m).map(|j| (i + 1, w.lateral_m, j))
+                        })
+                    });
+                    return Err(match at_jump {
+                        Some((wheelset, y_m, jump_m)) => CurvingError::AtContactJumpFrom {
+                            wheelset,
+                            y_m,
+                            jump_m,
+                            radius_m: at(t).radius_m,
+                        },
+                        None => e,
+                    });
                 }
             }
         }
-        Err(CurvingError::Invalid {
-            name: "curve_radius_m",
-            value: case.radius_m,
-            rule: "the continuation did not reach the curve",
-        })
     }
 
     /// One Newton solve from `warm` or the pure-rolling offset.
