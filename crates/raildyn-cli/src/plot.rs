@@ -7,29 +7,7 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 use std::path::Path;
 
-/// One curve.
-pub struct Series {
-    /// Legend text.
-    pub label: String,
-    /// Points; a non-finite y ends the current segment.
-    pub points: Vec<(f64, f64)>,
-    /// Dashed line (a second quantity in the colours of the first).
-    pub dashed: bool,
-}
-
-/// A chart.
-pub struct Chart {
-    /// Title above the plot.
-    pub title: String,
-    /// x-axis label (with unit).
-    pub x_label: String,
-    /// y-axis label (with unit).
-    pub y_label: String,
-    /// Logarithmic x axis.
-    pub log_x: bool,
-    /// The curves.
-    pub series: Vec<Series>,
-}
+pub use raildyn::study::figure::Figure as Chart;
 
 const SIZE: (u32, u32) = (860, 480);
 const COLOURS: [RGBColor; 10] = [

@@ -43,7 +43,7 @@ fn exact_table_201_points(b: Bencher, yaw: f64) {
 fn profile_table_201_shifts(b: Bencher) {
     use raildyn::contact::profile_wheelset::ContactTable;
     let cfg = raildyn::config::load(None, &["track.rail_inclination_rad=\"1:40\"".into()]).unwrap();
-    let ws = cfg.profile_wheelset().unwrap();
+    let ws = raildyn::model::profile_wheelset(&cfg).unwrap();
     let ys = symmetric_grid(0.010, 0.0001).unwrap();
     assert_eq!(ys.len(), 201);
     b.bench(|| ContactTable::new(&ws, black_box(&ys)).unwrap());

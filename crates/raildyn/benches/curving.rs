@@ -30,29 +30,35 @@ fn config(given: bool) -> Config {
 #[divan::bench(args = [false, true])]
 fn one_solve(b: Bencher, given_coefficients: bool) {
     let c = config(given_coefficients);
-    let m = c.curving_model().unwrap();
-    let case = c.curve_case();
-    b.bench(|| m.solve(black_box(&case), None).unwrap());
+    let m = raildyn::model::Model::new(c.clone())
+        .unwrap()
+        .bogie()
+        .unwrap();
+    let case = raildyn::model::curve_case(&c);
+    b.bench(|| raildyn::analysis::curving::solve(&m, black_box(&case), None).unwrap());
 }
 
 #[divan::bench(args = [false, true], sample_count = 10)]
 fn radius_sweep_1000(b: Bencher, given_coefficients: bool) {
     let c = config(given_coefficients);
-    let m = c.curving_model().unwrap();
+    let m = raildyn::model::Model::new(c.clone())
+        .unwrap()
+        .bogie()
+        .unwrap();
     let radii: Vec<f64> = (0..1000).map(|i| 200.0 + 2.8 * i as f64).collect();
     b.bench(|| {
         let mut warm = None;
         let mut sum = 0.0;
         for &r in &radii {
-            let res = m
-                .solve(
-                    &CurveCase {
-                        radius_m: r,
-                        ..c.curve_case()
-                    },
-                    warm.as_ref(),
-                )
-                .unwrap();
+            let res = raildyn::analysis::curving::solve(
+                &m,
+                &CurveCase {
+                    radius_m: r,
+                    ..raildyn::model::curve_case(&c)
+                },
+                warm.as_ref(),
+            )
+            .unwrap();
             sum += res.wheelsets[0].lateral_m;
             warm = Some(res.state);
         }

@@ -4,31 +4,36 @@
 //! Run: `cargo bench -p raildyn --bench stability`. Figures go in docs/PERFORMANCE.md.
 
 use divan::{Bencher, black_box};
-use raildyn::config::{Config, StabilityModel};
+use raildyn::config::Config;
+use raildyn::model::Model;
+use raildyn::vehicle::StabilityModel;
 
 fn main() {
     divan::main();
 }
 
 fn model_of(name: &str) -> StabilityModel {
-    match name {
-        "bogie" => StabilityModel::Bogie,
-        "vehicle" => StabilityModel::Vehicle,
-        _ => StabilityModel::FreeWheelset,
-    }
+    StabilityModel::parse(name).unwrap()
+}
+
+fn system(m: StabilityModel) -> raildyn::vehicle::linear::LinearSystem {
+    Model::new(Config::default())
+        .unwrap()
+        .stability_system(m)
+        .unwrap()
 }
 
 #[divan::bench(args = ["free-wheelset", "bogie", "vehicle"])]
 fn critical_speed(b: Bencher, model: &str) {
     let m = model_of(model);
-    let s = Config::default().stability_system(m).unwrap();
+    let s = system(m);
     b.bench(|| s.critical_speed(black_box(1.0), 300.0, 20).unwrap());
 }
 
 #[divan::bench(args = ["free-wheelset", "bogie", "vehicle"])]
 fn eigenvalues(b: Bencher, model: &str) {
     let m = model_of(model);
-    let s = Config::default().stability_system(m).unwrap();
+    let s = system(m);
     b.bench(|| s.eigenvalues(black_box(30.0)).unwrap());
 }
 
@@ -46,6 +51,5 @@ fn table1_curves(b: Bencher) {
             &betas,
             (0.1, 300.0),
         )
-        .unwrap()
     });
 }

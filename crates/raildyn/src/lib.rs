@@ -1,18 +1,23 @@
 //! raildyn: lateral dynamics of railway vehicles on rails of any inclination.
 //!
-//! Layers (see `DESIGN.md`): [`contact`] geometry, then creep, vehicle, analyses and studies;
-//! [`config`] describes a whole vehicle-and-track model and builds the pieces from it. The library
-//! never prints and reads no files: it parses text it is given.
+//! Layers, from the bottom (`docs/ARCHITECTURE.md` is the map): [`numerics`], [`profile`],
+//! [`contact`] geometry, [`creep`], [`vehicle`] (wheelset forces, bogie, linear systems), then
+//! [`config`] (the schema, loading, typed parameters), [`model`] (a validated config assembled
+//! into the typed models), the [`analysis`] on those models and the [`study`] on top. The library
+//! never prints; it reads a file only where a config names a profile by its path.
 //!
 //! ```
-//! use raildyn::config::load;
+//! use raildyn::config::{Config, ContactModel, Param};
+//! use raildyn::model::Model;
 //!
 //! // The paper's wheelset on rails inclined 1:40, solved exactly.
-//! let sets = ["track.rail_inclination_rad=1:40".to_string(),
-//!             "contact.model=two-arc-exact".to_string()];
-//! let config = load(None, &sets)?;
-//! let geometry = config.contact_geometry()?;
-//! let c = geometry.evaluate(0.003, 0.0)?; // y = 3 mm to the left, no yaw
+//! let config = Config::default().with_all([
+//!     (Param::TrackRailInclinationRad, "1:40"),
+//!     (Param::ContactModel, "two-arc-exact"),
+//! ])?;
+//! assert_eq!(config.contact.model, ContactModel::TwoArcExact);
+//! let model = Model::new(config)?;
+//! let c = model.geometry().evaluate(0.003, 0.0)?; // y = 3 mm to the left, no yaw
 //! // r1 − r2 ≈ 2·γe·y with γe = 0.2 (eq. 2)
 //! assert!((c.delta_r_m() - 2.0 * 0.2 * 0.003).abs() < 2e-6);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -23,6 +28,8 @@ pub mod analysis;
 pub mod config;
 pub mod contact;
 pub mod creep;
+pub mod invalid;
+pub mod model;
 pub mod numerics;
 pub mod profile;
 pub mod study;

@@ -321,7 +321,7 @@ fn creep_law_parameters() {
         "creep.fastsim_cells_y=20",
     ])
     .unwrap();
-    assert_eq!(c.creep_law().unwrap().name(), "fastsim");
+    assert_eq!(raildyn::model::creep_law(&c).unwrap().name(), "fastsim");
     assert_eq!(
         set_err(&["creep.fastsim_cells_y=0"]),
         "--set creep.fastsim_cells_y=0: creep.fastsim_cells_y = 0: must lie in 1 … 10 000"
@@ -340,15 +340,14 @@ fn creep_law_parameters() {
     );
     // Hertz coefficients from the paper's centred contact (two-arc, γe = 0.2) under 80 kN.
     let c = Config::default();
-    let k = c
-        .contact_geometry()
+    let k = raildyn::model::contact_geometry(&c)
         .unwrap()
         .evaluate(0.0, 0.0)
         .unwrap()
         .left
         .curvatures
         .unwrap();
-    let m = c.contact_mechanics(k.a_per_m(), k.b_per_m(), 80e3).unwrap();
+    let m = raildyn::model::contact_mechanics(&c, k.a_per_m(), k.b_per_m(), 80e3).unwrap();
     assert!(
         m.ellipse.b_m > m.ellipse.a_m,
         "B < A: the ellipse is long across"

@@ -14,9 +14,7 @@ fn config(sets: &[&str]) -> Config {
 
 fn solve(sets: &[&str]) -> CurvingResult {
     let c = config(sets);
-    c.curving_model()
-        .unwrap()
-        .solve(&c.curve_case(), None)
+    raildyn::analysis::curving::solve(&common::bogie(&c), &raildyn::model::curve_case(&c), None)
         .unwrap()
 }
 
@@ -36,10 +34,10 @@ fn textbook(primary: &[&str]) -> CurvingResult {
     sets.extend_from_slice(&common::TEXTBOOK_CREEP);
     sets.extend_from_slice(primary);
     let c = config(&sets);
-    let m = c.curving_model().unwrap();
-    let mut case = c.curve_case();
+    let m = common::bogie(&c);
+    let mut case = raildyn::model::curve_case(&c);
     case.cant_m = case.balanced_cant_m(m.rail_centre_distance_m);
-    let r = m.solve(&case, None).unwrap();
+    let r = raildyn::analysis::curving::solve(&m, &case, None).unwrap();
     assert!(r.uncompensated_acceleration_m_s2.abs() < 1e-12);
     r
 }
@@ -114,14 +112,15 @@ fn mirror_curve_mirrors_the_solution() {
 #[test]
 fn warm_start_reproduces_the_solution_faster() {
     let c = config(&["track.curve_radius_m=600"]);
-    let m = c.curving_model().unwrap();
-    let cold = m.solve(&c.curve_case(), None).unwrap();
+    let m = common::bogie(&c);
+    let cold =
+        raildyn::analysis::curving::solve(&m, &raildyn::model::curve_case(&c), None).unwrap();
     let near = CurveCase {
         radius_m: 610.0,
-        ..c.curve_case()
+        ..raildyn::model::curve_case(&c)
     };
-    let a = m.solve(&near, Some(&cold.state)).unwrap();
-    let b = m.solve(&near, None).unwrap();
+    let a = raildyn::analysis::curving::solve(&m, &near, Some(&cold.state)).unwrap();
+    let b = raildyn::analysis::curving::solve(&m, &near, None).unwrap();
     assert!(a.iterations <= b.iterations);
     assert!((a.wheelsets[0].lateral_m - b.wheelsets[0].lateral_m).abs() < 1e-12);
 }
@@ -130,11 +129,12 @@ fn warm_start_reproduces_the_solution_faster() {
 fn equilibrium_balances_the_loads() {
     // Σ vertical forces = 2·W·g; Σ lateral contact forces = (2m + M + M̄/2)·a_q inward.
     let c = config(&["track.curve_radius_m=400"]);
-    let r = c
-        .curving_model()
-        .unwrap()
-        .solve(&c.curve_case(), None)
-        .unwrap();
+    let r = raildyn::analysis::curving::solve(
+        &common::bogie(&c),
+        &raildyn::model::curve_case(&c),
+        None,
+    )
+    .unwrap();
     let g = 9.80665;
     let vert: f64 = r
         .wheelsets
@@ -274,49 +274,46 @@ fn paper_yaw_grows_with_inclination_holds_for_the_trailing_wheelset() {
 #[test]
 fn bad_curves_are_errors() {
     let c = Config::default();
-    let m = c.curving_model().unwrap();
+    let m = common::bogie(&c);
     for radius in [0.0, f64::NAN, f64::INFINITY] {
-        let e = m
-            .solve(
-                &CurveCase {
-                    radius_m: radius,
-                    ..c.curve_case()
-                },
-                None,
-            )
-            .unwrap_err();
+        let e = raildyn::analysis::curving::solve(
+            &m,
+            &CurveCase {
+                radius_m: radius,
+                ..raildyn::model::curve_case(&c)
+            },
+            None,
+        )
+        .unwrap_err();
         assert!(
             matches!(
                 e,
-                CurvingError::Invalid {
-                    name: "radius_m",
-                    ..
-                }
+                CurvingError::Invalid(ref i) if i.name == "radius_m"
             ),
             "{e}"
         );
     }
-    let e = m
-        .solve(
-            &CurveCase {
-                speed_m_s: -1.0,
-                ..c.curve_case()
-            },
-            None,
-        )
-        .unwrap_err();
+    let e = raildyn::analysis::curving::solve(
+        &m,
+        &CurveCase {
+            speed_m_s: -1.0,
+            ..raildyn::model::curve_case(&c)
+        },
+        None,
+    )
+    .unwrap_err();
     assert_eq!(e.to_string(), "speed_m_s = -1: must be positive and finite");
     // 200 m/s in a 300 m curve: a_q = 133 m/s², far beyond the tread.
-    let e = m
-        .solve(
-            &CurveCase {
-                radius_m: 300.0,
-                speed_m_s: 200.0,
-                cant_m: 0.0,
-            },
-            None,
-        )
-        .unwrap_err();
+    let e = raildyn::analysis::curving::solve(
+        &m,
+        &CurveCase {
+            radius_m: 300.0,
+            speed_m_s: 200.0,
+            cant_m: 0.0,
+        },
+        None,
+    )
+    .unwrap_err();
     assert!(
         e.to_string()
             .starts_with("no equilibrium on the tread: with a_q = 133.333 m/s²"),
@@ -334,8 +331,7 @@ fn paper_figure_sweeps_cover_the_paper_ranges() {
         SweepParameter::CurveRadius,
         &linspace(200.0, 3000.0, 8),
         &betas,
-    )
-    .unwrap();
+    );
     assert_eq!(series.len(), 6);
     for s in &series {
         assert_eq!(s.points.len(), 8);
@@ -361,10 +357,10 @@ fn profiles(extra: &[&str]) -> (Config, Result<CurvingResult, CurvingError>) {
     sets.extend_from_slice(&common::TEXTBOOK_CREEP);
     sets.extend_from_slice(extra);
     let c = config(&sets);
-    let m = c.curving_model().unwrap();
-    let mut case = c.curve_case();
+    let m = common::bogie(&c);
+    let mut case = raildyn::model::curve_case(&c);
     case.cant_m = case.balanced_cant_m(m.rail_centre_distance_m);
-    let r = m.solve(&case, None);
+    let r = raildyn::analysis::curving::solve(&m, &case, None);
     (c, r)
 }
 
@@ -382,7 +378,7 @@ fn free_wheelsets_on_profiles_roll_purely() {
             "primary.longitudinal_stiffness_n_m=0",
             "primary.lateral_stiffness_n_m=0",
         ]);
-        let table = c.profile_table().unwrap();
+        let table = raildyn::model::profile_table(&c).unwrap();
         let g = |y: f64| {
             let w = table.evaluate(y, 0.0).unwrap();
             w.left.rolling_radius_m * (1.0 + w.right.lateral_position_m / rc)

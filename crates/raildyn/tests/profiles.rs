@@ -199,9 +199,10 @@ fn s1002_on_60e1_placement_and_conicity() {
         ("1:inf", 0.0),
     ] {
         let rail = uic60_profile(beta).unwrap();
-        let (pts, flange_from) =
-            raildyn::profile::track::no_roll_delta_r(&wheel, &rail, 1.435, 1.360, 80, 1e-4)
-                .unwrap();
+        let (pts, flange_from) = raildyn::contact::profile_search::no_roll_delta_r(
+            &wheel, &rail, 1.435, 1.360, 80, 1e-4,
+        )
+        .unwrap();
         let d = DeltaR::new(&pts).unwrap();
         let g3 = d.equivalent_conicity(3e-3, ConicityMethod::Integration);
         println!(
@@ -332,7 +333,7 @@ fn s1002_on_60e1_table_reports_its_contact_jumps() {
     // must appear as a jump of the contact point between 5 and 7.5 mm of shift on the wheel the
     // wheelset moves toward (EN 15302 E2, a comparable pair, jumps at 6.7–6.8 mm), mirrored.
     let cfg = raildyn::config::load(None, &["track.rail_inclination_rad=\"1:40\"".into()]).unwrap();
-    let table = cfg.profile_table().unwrap();
+    let table = raildyn::model::profile_table(&cfg).unwrap();
     let jumps = table.jumps();
     let flange = |wheel: &str, sign: f64| {
         jumps.iter().any(|j| {
@@ -354,7 +355,7 @@ fn s1002_on_60e1_table_reports_its_contact_jumps() {
     // the contact slides over S1002's 70° flank in a cascade of nearly equal touches: the
     // rows 0.05 mm apart there (plus those the jump location adds) interpolate it to 2.7e-5 m
     // in radius and 3.3e-3 rad in angle (measured).
-    let ws = cfg.profile_wheelset().unwrap();
+    let ws = raildyn::model::profile_wheelset(&cfg).unwrap();
     let (mut tread, mut flange_root) = ((0.0f64, 0.0f64), (0.0f64, 0.0f64));
     for j in jumps {
         assert!(j.y_to_m - j.y_from_m <= 1e-6 + 1e-12, "{j:?}");
@@ -480,14 +481,12 @@ fn different_left_and_right_sides_mirror_into_each_other() {
         }
         raildyn::config::load(None, &sets).unwrap()
     };
-    let a = load("1:20", "1:40", Some("0.4495"))
-        .profile_wheelset()
-        .unwrap();
+    let a = raildyn::model::profile_wheelset(&load("1:20", "1:40", Some("0.4495"))).unwrap();
     // The mirror of A: B = 1:40 left, 1:20 right, and the smaller wheel on the left.
     let mut cb = load("1:40", "1:20", None);
     cb.wheelset.rolling_radius_m = 0.4495;
     cb.contact.rolling_radius_right_m = Some(0.45);
-    let b = cb.profile_wheelset().unwrap();
+    let b = raildyn::model::profile_wheelset(&cb).unwrap();
     for y in [-4e-3, -1.3e-3, 0.0, 2.2e-3, 5.5e-3] {
         let (p, q) = (a.row(y).unwrap(), b.row(-y).unwrap());
         assert!((p.roll_rad + q.roll_rad).abs() < 1e-9, "y {y}");
@@ -532,10 +531,7 @@ fn benchmark_files_are_placed_as_the_generated_profiles() {
             "contact.profile_table_step_m=0.0005".to_string(),
         ];
         all.extend_from_slice(sets);
-        raildyn::config::load(None, &all)
-            .unwrap()
-            .profile_table()
-            .unwrap()
+        raildyn::model::profile_table(&raildyn::config::load(None, &all).unwrap()).unwrap()
     };
     use raildyn::contact::ContactGeometry;
     let generated = table(&[]);
@@ -589,10 +585,12 @@ fn profiles_in_the_wrong_frame_are_refused() {
                 ),
             ],
         )
+        .map(|c| {
+            raildyn::model::profile_wheelset(&c)
+                .unwrap_err()
+                .to_string()
+        })
         .unwrap()
-        .profile_wheelset()
-        .unwrap_err()
-        .to_string()
     };
     // A wheel given as the rail, a rail given as the wheel.
     let e = err("rail_profile", "RUIC519A.dat");
@@ -623,10 +621,8 @@ proptest! {
         use std::sync::OnceLock;
         static TABLE: OnceLock<raildyn::contact::profile_wheelset::ContactTable> = OnceLock::new();
         let table = TABLE.get_or_init(|| {
-            raildyn::config::load(None, &["contact.model=\"profiles\"".into(), "track.rail_inclination_rad=\"1:40\"".into()])
-                .unwrap()
-                .profile_table()
-                .unwrap()
+            let c = raildyn::config::load(None, &["contact.model=\"profiles\"".into(), "track.rail_inclination_rad=\"1:40\"".into()]).unwrap();
+            raildyn::model::profile_table(&c).unwrap()
         });
         if let Ok(c) = table.evaluate(y, yaw) {
             prop_assert!(c.left.rolling_radius_m.is_finite() && c.right.contact_angle_rad.is_finite());

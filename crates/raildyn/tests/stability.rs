@@ -1,10 +1,11 @@
 //! Linear stability against `shared/reference/wheelset-dynamics.md` and the paper's Table 1.
 
 use raildyn::analysis::stability::{LinearSystem, StabilityError};
-use raildyn::config::{Config, StabilityModel, load};
+use raildyn::config::{Config, load};
 use raildyn::study::paper_stability::{
     PAPER_CONICITIES, PAPER_LOADS_KG, TABLE1_BETA_RAD, TABLE1_VC_M_S, critical_speed_vs_inclination,
 };
+use raildyn::vehicle::StabilityModel;
 
 mod common;
 
@@ -37,7 +38,7 @@ fn restrained_wheelset_matches_the_closed_form() {
         "restraint.lateral_stiffness_n_m=1e6",
         "restraint.yaw_stiffness_n_m_rad=2e6",
     ]);
-    let s = c
+    let s = common::model(&c)
         .stability_system(StabilityModel::RestrainedWheelset)
         .unwrap();
     let (m, i, r0, l, lam, f, ky, kp) = (1813.0f64, 1120.0, 0.46, 0.75, 0.184, 1e7, 1e6, 2e6);
@@ -61,7 +62,7 @@ fn restrained_wheelset_matches_the_closed_form() {
 #[test]
 fn free_wheelset_in_reduced_form_is_always_unstable() {
     // wheelset-dynamics.md: with ky = kψ = 0 the wheelset is unstable at every speed (Vc = 0).
-    let s = textbook(&[])
+    let s = common::model(&textbook(&[]))
         .stability_system(StabilityModel::FreeWheelset)
         .unwrap();
     let r = s.critical_speed(0.1, 300.0, 50).unwrap();
@@ -77,9 +78,10 @@ fn paper_wheelset_matrices_match_the_printed_terms() {
     // c_vp1 ⊃ 2C11·γe·e0/r0, c_vp ⊃ 2C23, b_v1 ⊃ −V·Γ·Iy/r0 + 2C23·χ/V,
     // c_v ⊃ −2C23·χ·γe/(R·r0·sin δ) (two-arc, δ = δ'0).
     let c = config(&["track.rail_inclination_rad=0.1"]);
-    let f = c.centred_creep_coefficients().unwrap();
-    let w = c.wheelset_matrices_with(&f).unwrap();
-    let arc = c.two_arc().unwrap();
+    let m = common::model(&c);
+    let f = m.centred_creep_coefficients().unwrap();
+    let w = m.wheelset_matrices(&m.centred_contact().unwrap(), &f);
+    let arc = raildyn::model::two_arc(&c).unwrap();
     let (d, g, gam, r) = (
         arc.delta0,
         arc.roll_coefficient(),
@@ -94,7 +96,8 @@ fn paper_wheelset_matrices_match_the_printed_terms() {
     assert!(rel(w.creep_damping[0][1], 2.0 * f.f23_n_m * chi) < 1e-6);
     assert!(rel(w.gyroscopic[0][1], -g * 93.0 / 0.45) < 1e-6);
     let spin_yy = -2.0 * f.f23_n_m * chi * gam / (r * 0.45 * sd);
-    let grav_yy = c.wheelset.load_kg * 9.80665 * c.centred_contact().unwrap().height_yy;
+    let grav_yy =
+        c.wheelset.load_kg * 9.80665 * common::model(&c).centred_contact().unwrap().height_yy;
     assert!(rel(w.stiffness[0][0], spin_yy + grav_yy) < 1e-5);
     assert!(
         rel(
@@ -106,7 +109,7 @@ fn paper_wheelset_matrices_match_the_printed_terms() {
 
 #[test]
 fn bad_inputs_are_errors() {
-    let s = Config::default()
+    let s = common::model(&Config::default())
         .stability_system(StabilityModel::FreeWheelset)
         .unwrap();
     assert_eq!(
@@ -131,7 +134,7 @@ fn bad_inputs_are_errors() {
 
 #[test]
 fn bogie_is_stable_at_low_speed_and_has_a_critical_speed() {
-    let s = Config::default()
+    let s = common::model(&Config::default())
         .stability_system(StabilityModel::Bogie)
         .unwrap();
     assert_eq!(s.n(), 6);
@@ -159,8 +162,7 @@ fn table1_regenerated_with_the_cliff_at_the_straight_cone() {
             &[17_000.0],
             &betas,
             (0.1, 300.0),
-        )
-        .unwrap();
+        );
         let unstable: Vec<bool> = curves[0]
             .points
             .iter()
@@ -182,8 +184,7 @@ fn table1_regenerated_with_the_cliff_at_the_straight_cone() {
             &PAPER_LOADS_KG,
             &[TABLE1_BETA_RAD[k]],
             (0.1, 300.0),
-        )
-        .unwrap();
+        );
         let show = |p: &raildyn::study::paper_stability::StabilityPoint| match p.critical {
             Some(c) if c.unstable_from_start => "unstable from 0.1 m/s".to_string(),
             Some(c) if c.stable_throughout => "stable to 300 m/s".to_string(),
@@ -203,7 +204,7 @@ fn table1_regenerated_with_the_cliff_at_the_straight_cone() {
 
 #[test]
 fn vehicle_has_17_dofs_no_rigid_body_mode_and_is_stable_at_low_speed() {
-    let s = Config::default()
+    let s = common::model(&Config::default())
         .stability_system(StabilityModel::Vehicle)
         .unwrap();
     assert_eq!(s.n(), 17);
@@ -254,7 +255,7 @@ fn vehicle_with_rigid_primary_approaches_the_rigid_bogie() {
     let vc = |model, k: &str| {
         let lat = format!("primary.lateral_stiffness_n_m={k}");
         let lon = format!("primary.longitudinal_stiffness_n_m={k}");
-        config(&[&lat, &lon])
+        common::model(&config(&[&lat, &lon]))
             .stability_system(model)
             .unwrap()
             .critical_speed(1.0, 300.0, 40)
@@ -279,7 +280,7 @@ fn harmonic_linearisation_of_the_cone_is_its_slope() {
     // r_j = r0 ± γe·y is linear: the gain of its fundamental is γe at every amplitude.
     use raildyn::vehicle::linear::CentredContact;
     let c = textbook(&[]);
-    let g = c.contact_geometry().unwrap();
+    let g = raildyn::model::contact_geometry(&c).unwrap();
     let centre = CentredContact::from_geometry(g.as_ref()).unwrap();
     for a in [1e-3, 3e-3, 8e-3] {
         let h = CentredContact::harmonic(g.as_ref(), a).unwrap();
@@ -297,7 +298,7 @@ fn harmonic_linearisation_tends_to_the_centred_slopes() {
     // describing-function gains approach the derivatives there as A → 0, the error O(A²).
     use raildyn::vehicle::linear::CentredContact;
     let c = config(&["contact.model=two-arc-exact"]);
-    let g = c.contact_geometry().unwrap();
+    let g = raildyn::model::contact_geometry(&c).unwrap();
     let d = CentredContact::from_geometry(g.as_ref()).unwrap();
     let err = |a: f64| {
         let h = CentredContact::harmonic(g.as_ref(), a).unwrap();
@@ -337,7 +338,7 @@ fn profiles_restrained_wheelset_matches_the_closed_form_at_the_harmonic_conicity
     ];
     sets.extend_from_slice(&common::TEXTBOOK_CREEP);
     let c = config(&sets);
-    let table = c.profile_table().unwrap();
+    let table = raildyn::model::profile_table(&c).unwrap();
     let mut dr = Vec::new();
     let mut roll = Vec::new();
     for &y in table.shifts() {
@@ -354,7 +355,7 @@ fn profiles_restrained_wheelset_matches_the_closed_form_at_the_harmonic_conicity
         .unwrap()
         .equivalent_conicity(a, ConicityMethod::Harmonic)
         .unwrap();
-    let k = c.centred_contact().unwrap();
+    let k = common::model(&c).centred_contact().unwrap();
     println!(
         "harmonic at 3 mm: γe {:.6} (DeltaR {lam:.6}), Γ {:.6} (DeltaR {gamma:.6}) rad/m",
         k.conicity, k.roll_coefficient
@@ -376,7 +377,7 @@ fn profiles_restrained_wheelset_matches_the_closed_form_at_the_harmonic_conicity
         / p
         / (1.0 - r0 * l * (m * kp - i * ky).powi(2) / (4.0 * lam * p * p)))
         .sqrt();
-    let vc = c
+    let vc = common::model(&c)
         .stability_system(StabilityModel::RestrainedWheelset)
         .unwrap()
         .critical_speed(1.0, 300.0, 60)

@@ -84,10 +84,14 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         "regression" => ConicityMethod::Regression,
         _ => ConicityMethod::Integration,
     };
-    let amps = raildyn::study::sweep::parse_parameter(&format!("a.a={}", args.amplitudes_mm))
-        .map_err(|e| UsageError(e.to_string().replace("--param a.a=", "--amplitudes-mm ")))?;
+    let spec = format!("--amplitudes-mm {}", args.amplitudes_mm);
+    let amps = raildyn::study::sweep::parse_values(&spec, &args.amplitudes_mm).map_err(|e| {
+        UsageError(
+            e.to_string()
+                .replacen("--param --amplitudes-mm", "--amplitudes-mm", 1),
+        )
+    })?;
     let amps: Vec<f64> = amps
-        .values
         .iter()
         .filter_map(|v| v.parse::<f64>().ok())
         .map(|v| v * 1e-3)
@@ -107,19 +111,10 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         }
         None => {
             let cfg = load_config(config, sets)?;
-            let g = cfg
-                .contact_geometry()
-                .map_err(|e| UsageError(e.to_string()))?;
-            let ys = raildyn::contact::symmetric_grid(0.010, 0.00005)
-                .map_err(|e| UsageError(e.to_string()))?;
-            let mut pts = Vec::with_capacity(ys.len());
-            for y in ys {
-                match g.evaluate(y, 0.0) {
-                    Ok(c) => pts.push((y, c.delta_r_m())),
-                    Err(_) => continue,
-                }
-            }
-            let t = DeltaR::new(&pts).map_err(|e| UsageError(e.to_string()))?;
+            let g =
+                raildyn::model::contact_geometry(&cfg).map_err(|e| UsageError(e.to_string()))?;
+            let (y_max, step) = raildyn::contact::conicity::GEOMETRY_RANGE_M;
+            let t = DeltaR::of_geometry(g.as_ref(), y_max, step).map_err(UsageError)?;
             (t, format!("contact model {}", g.name()))
         }
     };

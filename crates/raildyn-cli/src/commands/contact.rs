@@ -9,8 +9,10 @@ use raildyn::contact::{
     ContactError, ContactGeometry, ContactRow, TreadShape, TwoArcConstants, contact_table,
     symmetric_grid,
 };
+use raildyn::model;
 use serde::Serialize;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Options of `raildyn contact`.
 #[derive(Debug, clap::Args)]
@@ -53,58 +55,6 @@ struct Report<'a> {
     yaw_rad: f64,
     constants: TwoArcConstants,
     rows: &'a [ContactRow],
-}
-
-/// The central constants of the configured geometry.
-pub fn constants(config: &Config) -> anyhow::Result<TwoArcConstants> {
-    if config.contact.model == ContactModel::Conical {
-        let g = config.contact.equivalent_conicity.unwrap_or(f64::NAN);
-        return Ok(TwoArcConstants {
-            equivalent_conicity: g,
-            roll_coefficient: 0.0,
-            wheel_transverse_radius_m: f64::INFINITY,
-            effective_contact_angle_rad: g.atan(),
-            tread_shape: TreadShape::Straight,
-        });
-    }
-    if config.contact.model == ContactModel::Profiles {
-        return profile_constants(config);
-    }
-    Ok(config.two_arc().map_err(contact_error)?.constants())
-}
-
-/// The central constants of a profile pair, derived from its contact table: γe and Γ as the
-/// slopes `dΔr/dy / 2` and `dψ/dy` at the centre (±0.1 mm), R from the wheel's lateral
-/// curvature at the centred contact, δ'0 the centred contact angle.
-fn profile_constants(config: &Config) -> anyhow::Result<TwoArcConstants> {
-    let geometry = config.profile_table().map_err(contact_error)?;
-    table_constants(&geometry)
-}
-
-fn table_constants(geometry: &dyn ContactGeometry) -> anyhow::Result<TwoArcConstants> {
-    let h = 1e-4;
-    let (p, m, c) = (
-        geometry.evaluate(h, 0.0).map_err(contact_error)?,
-        geometry.evaluate(-h, 0.0).map_err(contact_error)?,
-        geometry.evaluate(0.0, 0.0).map_err(contact_error)?,
-    );
-    let dr =
-        |w: &raildyn::contact::WheelsetContact| w.left.rolling_radius_m - w.right.rolling_radius_m;
-    let kappa = c.left.curvatures.map_or(0.0, |k| k.wheel_lateral_per_m);
-    let (radius, shape) = if kappa.abs() < 1e-9 {
-        (f64::INFINITY, TreadShape::Straight)
-    } else if kappa < 0.0 {
-        (-1.0 / kappa, TreadShape::Concave)
-    } else {
-        (-1.0 / kappa, TreadShape::Convex)
-    };
-    Ok(TwoArcConstants {
-        equivalent_conicity: (dr(&p) - dr(&m)) / (4.0 * h),
-        roll_coefficient: (p.roll_rad - m.roll_rad) / (2.0 * h),
-        wheel_transverse_radius_m: radius,
-        effective_contact_angle_rad: c.left.contact_angle_rad,
-        tread_shape: shape,
-    })
 }
 
 fn contact_error(e: ContactError) -> anyhow::Error {
@@ -152,13 +102,13 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     // A profile table is built once (≈10 ms for the default 401 shifts) and used for the rows,
     // the constants and the jumps.
     let profile_table = if cfg.contact.model == ContactModel::Profiles {
-        Some(cfg.profile_table().map_err(contact_error)?)
+        Some(model::profile_table(&cfg).map_err(contact_error)?)
     } else {
         None
     };
-    let geometry: Box<dyn ContactGeometry> = match &profile_table {
-        Some(t) => Box::new(t.clone()),
-        None => cfg.contact_geometry().map_err(contact_error)?,
+    let geometry: Arc<dyn ContactGeometry> = match &profile_table {
+        Some(t) => Arc::new(t.clone()),
+        None => model::contact_geometry(&cfg).map_err(contact_error)?,
     };
     let ys = symmetric_grid(ymax * 1e-3, step * 1e-3).map_err(contact_error)?;
     let rows = contact_table(geometry.as_ref(), &ys, yaw).map_err(|e| match e {
@@ -169,10 +119,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         .into(),
         e => contact_error(e),
     })?;
-    let constants = match &profile_table {
-        Some(t) => table_constants(t)?,
-        None => constants(&cfg)?,
-    };
+    let constants = model::constants(&cfg, geometry.as_ref()).map_err(contact_error)?;
     let text = match args.format {
         Format::Json => {
             let mut s = serde_json::to_string_pretty(&Report {
@@ -210,7 +157,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
 /// The profile contact computed at each shift (not interpolated), with the positions on wheel
 /// and rail, the curvatures and the two-point flags.
 fn profile_csv(cfg: &Config, ys: &[f64]) -> anyhow::Result<String> {
-    let ws = cfg.profile_wheelset().map_err(contact_error)?;
+    let ws = model::profile_wheelset(cfg).map_err(contact_error)?;
     let none = |y: f64| {
         UsageError(format!(
             "no contact inside both profiles' ranges at y = {:.3} mm (the profiles do not touch, \

@@ -3,13 +3,13 @@
 use super::load_config;
 use crate::UsageError;
 use crate::output::{Format, Table, emit};
-use raildyn::config::{Config, ContactMechanics, CreepLawName, FastsimBound, FastsimLayout};
+use raildyn::config::{Config, CreepLawName};
 use raildyn::creep::{CreepError, CreepForces, CreepInput, CreepLaw};
+use raildyn::creep::{GridLayout, TractionBound};
+use raildyn::model;
+use raildyn::vehicle::GRAVITY_M_S2;
 use serde::Serialize;
 use std::path::PathBuf;
-
-/// Standard gravity, m/s² (for the default normal load from `wheelset.load_kg`).
-const G: f64 = 9.80665;
 
 /// Options of `raildyn creep`.
 #[derive(Debug, clap::Args)]
@@ -183,16 +183,16 @@ fn with_law_options(mut cfg: Config, args: &Args) -> anyhow::Result<Config> {
     }
     if let Some(b) = &args.bound {
         cfg.creep.fastsim_bound = if b == "elliptic" {
-            FastsimBound::Elliptic
+            TractionBound::Elliptic
         } else {
-            FastsimBound::Parabolic
+            TractionBound::Parabolic
         };
     }
     if let Some(l) = &args.grid_layout {
         cfg.creep.fastsim_grid_layout = if l == "contact" {
-            FastsimLayout::Contact
+            GridLayout::Contact
         } else {
-            FastsimLayout::Strips
+            GridLayout::Strips
         };
     }
     Ok(cfg)
@@ -203,9 +203,7 @@ fn contact_inputs(cfg: &Config, args: &Args) -> anyhow::Result<(f64, f64, f64)> 
     let (a, b) = match (args.a_per_m, args.b_per_m) {
         (Some(a), Some(b)) => (a, b),
         (None, None) => {
-            let geometry = cfg
-                .contact_geometry()
-                .map_err(|e| UsageError(e.to_string()))?;
+            let geometry = model::contact_geometry(cfg).map_err(|e| UsageError(e.to_string()))?;
             let c = geometry
                 .evaluate(0.0, 0.0)
                 .map_err(|e| UsageError(e.to_string()))?;
@@ -230,7 +228,7 @@ fn contact_inputs(cfg: &Config, args: &Args) -> anyhow::Result<(f64, f64, f64)> 
                     UsageError("wheelset.load_kg is 0: give --normal-load-n".to_string()).into(),
                 );
             }
-            w * G / 2.0 / cfg.effective_contact_angle_rad().cos()
+            w * GRAVITY_M_S2 / 2.0 / cfg.effective_contact_angle_rad().cos()
         }
     };
     Ok((a, b, n))
@@ -242,19 +240,10 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     if !args.speed_m_s.is_finite() {
         return Err(UsageError(format!("--speed-m-s {}: must be finite", args.speed_m_s)).into());
     }
-    let law = cfg.creep_law().map_err(|e| {
+    let law = model::creep_law(&cfg).map_err(|e| {
         UsageError(match e {
-            CreepError::Invalid {
-                name: "grid_nx",
-                value,
-                rule,
-            }
-            | CreepError::Invalid {
-                name: "grid_ny",
-                value,
-                rule,
-            } => {
-                format!("--grid: {value} cells: {rule}")
+            CreepError::Invalid(i) if i.name == "grid_nx" || i.name == "grid_ny" => {
+                format!("--grid: {} cells: {}", i.value, i.rule)
             }
             other => other.to_string(),
         })
@@ -262,7 +251,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     let base = parse_triple(&args.creepage)?;
     let sweep = args.sweep.as_deref().map(parse_sweep).transpose()?;
     let (a, b, n) = contact_inputs(&cfg, args)?;
-    let cm = cfg.contact_mechanics(a, b, n).map_err(usage)?;
+    let cm = model::contact_mechanics(&cfg, a, b, n).map_err(usage)?;
     let input = |c: [f64; 3]| CreepInput {
         xi: c[0],
         eta: c[1],
@@ -319,7 +308,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     emit(&text, args.out.as_deref())
 }
 
-fn coefficients(cm: &ContactMechanics) -> Coefficients {
+fn coefficients(cm: &model::ContactMechanics) -> Coefficients {
     let k = cm.kalker;
     let c = &cm.coefficients;
     Coefficients {

@@ -3,7 +3,9 @@
 use super::load_config;
 use crate::UsageError;
 use crate::output::{Format, Table, emit};
+use raildyn::analysis::curving;
 use raildyn::analysis::{CurvingError, CurvingResult};
+use raildyn::model::Model;
 use std::path::PathBuf;
 
 /// Options of `raildyn curve`.
@@ -37,8 +39,9 @@ fn failure(e: CurvingError) -> anyhow::Error {
 /// Runs the command.
 pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Result<()> {
     let cfg = load_config(config, sets)?;
-    let model = cfg.curving_model().map_err(|e| UsageError(e.to_string()))?;
-    let mut case = cfg.curve_case();
+    let model = Model::new(cfg).map_err(|e| UsageError(e.to_string()))?;
+    let bogie = model.bogie().map_err(|e| UsageError(e.to_string()))?;
+    let mut case = model.curve_case();
     if let Some(r) = args.radius_m {
         case.radius_m = r;
     }
@@ -46,9 +49,9 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         case.speed_m_s = v;
     }
     if args.balanced {
-        case.cant_m = case.balanced_cant_m(model.rail_centre_distance_m);
+        case.cant_m = case.balanced_cant_m(bogie.rail_centre_distance_m);
     }
-    let result = model.solve(&case, None).map_err(failure)?;
+    let result = curving::solve(&bogie, &case, None).map_err(failure)?;
     let text = match args.format {
         Format::Json => serde_json::to_string_pretty(&result)? + "\n",
         Format::Csv => csv(&result),

@@ -3,8 +3,9 @@
 use super::read_text;
 use crate::UsageError;
 use crate::output::{Format, Table, emit};
-use crate::plot::{Chart, Series, svg};
+use crate::plot::{Chart, svg};
 use raildyn::profile::{Profile, track};
+use raildyn::study::figure::Series;
 use std::path::PathBuf;
 
 /// `raildyn profile …`.
@@ -86,6 +87,8 @@ pub fn run(cmd: &Command) -> anyhow::Result<()> {
     };
     if let Some(path) = &args.svg {
         let chart = Chart {
+            id: "profile".into(),
+            columns: "y_mm,z_mm".into(),
             title: format!("profile {}", args.source),
             x_label: "y [mm]".into(),
             y_label: "z [mm]".into(),

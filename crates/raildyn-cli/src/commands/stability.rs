@@ -4,7 +4,8 @@ use super::load_config;
 use crate::UsageError;
 use crate::output::{Format, Table, emit};
 use raildyn::analysis::stability::{CriticalSpeed, Mode, StabilityError};
-use raildyn::config::StabilityModel;
+use raildyn::model::Model;
+use raildyn::vehicle::StabilityModel;
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -86,17 +87,16 @@ fn usage(e: StabilityError) -> anyhow::Error {
 /// Runs the command.
 pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Result<()> {
     let cfg = load_config(config, sets)?;
-    let model = match args.model.as_str() {
-        "restrained-wheelset" => StabilityModel::RestrainedWheelset,
-        "bogie" => StabilityModel::Bogie,
-        "vehicle" => StabilityModel::Vehicle,
-        _ => StabilityModel::FreeWheelset,
-    };
+    let model = StabilityModel::parse(&args.model).unwrap_or(StabilityModel::FreeWheelset);
     if !(2..=100_000).contains(&args.grid) {
         return Err(UsageError(format!("--grid {}: must lie in 2 … 100 000", args.grid)).into());
     }
-    let (centre, coefficients) = cfg.linearisation().map_err(|e| UsageError(e.to_string()))?;
-    let system = cfg.stability_system_of(model, &centre, &coefficients);
+    let assembled = Model::new(cfg).map_err(|e| UsageError(e.to_string()))?;
+    let (centre, coefficients) = assembled
+        .linearisation()
+        .map_err(|e| UsageError(e.to_string()))?;
+    let system = assembled.stability_system_of(model, &centre, &coefficients);
+    let cfg = assembled.config();
     if let Some(n) = args.root_locus {
         if !(2..=100_000).contains(&n) {
             return Err(UsageError(format!("--root-locus {n}: must lie in 2 … 100 000")).into());

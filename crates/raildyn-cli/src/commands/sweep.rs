@@ -1,16 +1,17 @@
 //! `raildyn sweep`: any analysis over a full grid of parameters, in parallel, streamed to CSV in
 //! case order; `raildyn sweep merge` joins shards.
 //!
-//! Each case is computed from the base model alone (no warm start across cases), so the output is
-//! bit-identical whatever the number of threads or shards.
+//! The cases are the library's `study::sweep::Sweep`: typed changes of the base config, the
+//! contact geometry shared by the cases that have the same, curving warm-started along the last
+//! parameter in chains fixed by the grid, so the output is bit-identical whatever the number of
+//! threads or shards. Shard k/n is the k-th of n contiguous stretches of the cases.
 
 use super::load_config;
 use crate::UsageError;
 use crate::output::write_atomically;
 use indicatif::{ProgressBar, ProgressStyle};
-use raildyn::config::{Config, StabilityModel, load_over};
-use raildyn::study::sweep::{Grid, parse_parameter};
-use rayon::prelude::*;
+use raildyn::study::sweep::{Analysis, Grid, Row, Sweep, parse_parameter};
+use raildyn::vehicle::StabilityModel;
 use std::io::{BufRead, IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
@@ -55,7 +56,8 @@ struct RunArgs {
     /// (e.g. `wheelsets.0.lateral_m,bogie.yaw_rad`); default: the key results.
     #[arg(long, value_name = "FIELDS")]
     output: Option<String>,
-    /// Run every n-th case starting at k (0 ≤ k < n): `--shard 0/4` … `--shard 3/4`.
+    /// Run the k-th of n contiguous stretches of the cases (0 ≤ k < n): `--shard 0/4` …
+    /// `--shard 3/4`; `sweep merge` joins their files.
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
     /// Worker threads (default: all cores).
@@ -69,7 +71,9 @@ struct RunArgs {
     out: Option<PathBuf>,
 }
 
-const BLOCK: u64 = 2048;
+/// Cases computed (in parallel) and written per block: 4096, a multiple of the warm-start
+/// chain, so that few chains are cut by a block's end.
+const BLOCK: u64 = 4096;
 
 /// Runs the command.
 pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Result<()> {
@@ -93,9 +97,18 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         None => (0, 1),
         Some(s) => parse_shard(s)?,
     };
+    let analysis = match a.analysis.as_str() {
+        "stability" => Analysis::Stability(
+            StabilityModel::parse(&a.model).unwrap_or(StabilityModel::FreeWheelset),
+        ),
+        "contact" => Analysis::Contact,
+        "conicity" => Analysis::Conicity,
+        _ => Analysis::Curve,
+    };
     let fields: Vec<String> = match &a.output {
         Some(o) => o.split(',').map(|s| s.trim().to_string()).collect(),
-        None => default_fields(&a.analysis)
+        None => analysis
+            .default_fields()
             .iter()
             .map(|s| s.to_string())
             .collect(),
@@ -103,66 +116,47 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     if fields.iter().any(String::is_empty) {
         return Err(UsageError("--output: an empty field name".into()).into());
     }
-    let model = match a.model.as_str() {
-        "restrained-wheelset" => StabilityModel::RestrainedWheelset,
-        "bogie" => StabilityModel::Bogie,
-        "vehicle" => StabilityModel::Vehicle,
-        _ => StabilityModel::FreeWheelset,
-    };
+    let sweep = Sweep::new(base, grid, analysis, &fields).map_err(UsageError)?;
     // Check the fields against the first case, so that a misspelt field fails before the run.
-    if let Ok(v) = evaluate(&base, &grid.overrides(0), &a.analysis, model) {
-        for f in &fields {
-            if lookup(&v, f).is_none() {
-                return Err(UsageError(format!(
-                    "--output {f}: no such field in the {} result",
-                    a.analysis
-                ))
-                .into());
-            }
-        }
+    if let Some(f) = sweep.missing_fields(&fields).first() {
+        return Err(UsageError(format!(
+            "--output {f}: no such field in the {} result",
+            a.analysis
+        ))
+        .into());
     }
     let pool = match a.threads {
         Some(0) => return Err(UsageError("--threads 0: need at least one".into()).into()),
         Some(t) => rayon::ThreadPoolBuilder::new().num_threads(t).build()?,
         None => rayon::ThreadPoolBuilder::new().build()?,
     };
-    let mine: u64 = if total > k {
-        (total - k).div_ceil(n)
-    } else {
-        0
-    };
+    // Shard k of n: the k-th of n contiguous stretches of the cases.
+    let share = |i: u64| (u128::from(total) * u128::from(i) / u128::from(n)) as u64;
+    let mine = share(k)..share(k + 1);
     let bar = if a.quiet || !std::io::stderr().is_terminal() {
         ProgressBar::hidden()
     } else {
-        let b = ProgressBar::new(mine);
+        let b = ProgressBar::new(mine.end - mine.start);
         b.set_style(
             ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {per_sec}, eta {eta}")
                 .unwrap_or_else(|_| ProgressStyle::default_bar()),
         );
+        b.enable_steady_tick(std::time::Duration::from_millis(250));
         b
     };
     let mut header: Vec<String> = vec!["case".into()];
-    header.extend(grid.parameters.iter().map(|p| p.key.clone()));
+    header.extend(sweep.grid().parameters.iter().map(|p| p.key.clone()));
     header.extend(fields.iter().cloned());
     header.push("error".into());
     let write = |out: &mut dyn Write| -> anyhow::Result<()> {
         writeln!(out, "{}", header.join(","))?;
-        let mut j = 0u64;
-        while j < mine {
-            let end = (j + BLOCK).min(mine);
-            let rows: Vec<String> = pool.install(|| {
-                (j..end)
-                    .into_par_iter()
-                    .map(|m| {
-                        let case = k + m * n;
-                        row(&base, &grid, case, &a.analysis, model, &fields)
-                    })
-                    .collect()
-            });
+        let mut j = mine.start;
+        while j < mine.end {
+            let end = (j + BLOCK).min(mine.end);
+            let rows = pool.install(|| sweep.rows_parallel(j..end, &|c| bar.inc(c)));
             for r in rows {
-                out.write_all(r.as_bytes())?;
+                out.write_all(line(&sweep, &r, fields.len()).as_bytes())?;
             }
-            bar.inc(end - j);
             j = end;
         }
         Ok(())
@@ -177,36 +171,6 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     }
     bar.finish_and_clear();
     Ok(())
-}
-
-fn default_fields(analysis: &str) -> &'static [&'static str] {
-    match analysis {
-        "stability" => &[
-            "critical_speed_m_s",
-            "hunting_frequency_hz",
-            "stable_throughout",
-            "unstable_from_start",
-        ],
-        "contact" => &[
-            "equivalent_conicity",
-            "roll_coefficient",
-            "wheel_transverse_radius_m",
-            "tread_shape",
-        ],
-        "conicity" => &[
-            "amplitude_1mm",
-            "amplitude_3mm",
-            "amplitude_5mm",
-            "amplitude_7mm",
-        ],
-        _ => &[
-            "wheelsets.0.lateral_rel_pure_rolling_outward_m",
-            "wheelsets.1.lateral_rel_pure_rolling_outward_m",
-            "wheelsets.0.yaw_rad",
-            "wheelsets.1.yaw_rad",
-            "iterations",
-        ],
-    }
 }
 
 fn parse_shard(s: &str) -> anyhow::Result<(u64, u64)> {
@@ -226,67 +190,6 @@ fn parse_shard(s: &str) -> anyhow::Result<(u64, u64)> {
     Ok((k, n))
 }
 
-/// The analysis of one case as JSON.
-fn evaluate(
-    base: &Config,
-    overrides: &[String],
-    analysis: &str,
-    model: StabilityModel,
-) -> Result<serde_json::Value, String> {
-    let cfg = load_over(base, overrides).map_err(|e| e.report(None))?;
-    let value = match analysis {
-        "stability" => {
-            let s = cfg.stability_system(model).map_err(|e| e.to_string())?;
-            let c = s
-                .critical_speed(1.0, 300.0, 40)
-                .map_err(|e| e.to_string())?;
-            serde_json::to_value(c)
-        }
-        "contact" => {
-            let k = super::contact::constants(&cfg).map_err(|e| e.to_string())?;
-            serde_json::to_value(k)
-        }
-        "conicity" => {
-            // EN 15302 Annex B on Δr of the configured geometry over ±10 mm, at 1 … 7 mm.
-            let g = cfg.contact_geometry().map_err(|e| e.to_string())?;
-            let ys = raildyn::contact::symmetric_grid(0.010, 0.00005).map_err(|e| e.to_string())?;
-            let pts: Vec<(f64, f64)> = ys
-                .iter()
-                .filter_map(|&y| g.evaluate(y, 0.0).ok().map(|c| (y, c.delta_r_m())))
-                .collect();
-            let t = raildyn::contact::conicity::DeltaR::new(&pts).map_err(|e| e.to_string())?;
-            let mut m = serde_json::Map::new();
-            for a in 1..=7 {
-                let v = t.equivalent_conicity(
-                    a as f64 * 1e-3,
-                    raildyn::contact::conicity::ConicityMethod::Integration,
-                );
-                m.insert(
-                    format!("amplitude_{a}mm"),
-                    v.map_or(serde_json::Value::Null, serde_json::Value::from),
-                );
-            }
-            Ok(serde_json::Value::Object(m))
-        }
-        _ => {
-            let m = cfg.curving_model().map_err(|e| e.to_string())?;
-            let r = m
-                .solve(&cfg.curve_case(), None)
-                .map_err(|e| e.to_string())?;
-            serde_json::to_value(r)
-        }
-    };
-    value.map_err(|e| e.to_string())
-}
-
-fn lookup<'a>(v: &'a serde_json::Value, path: &str) -> Option<&'a serde_json::Value> {
-    path.split('.')
-        .try_fold(v, |v, part| match part.parse::<usize>() {
-            Ok(i) => v.get(i),
-            Err(_) => v.get(part),
-        })
-}
-
 fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n']) {
         format!("\"{}\"", s.replace('"', "\"\""))
@@ -295,20 +198,15 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-fn row(
-    base: &Config,
-    grid: &Grid,
-    case: u64,
-    analysis: &str,
-    model: StabilityModel,
-    fields: &[String],
-) -> String {
-    let mut cells: Vec<String> = vec![case.to_string()];
-    cells.extend(grid.case(case).iter().map(|v| csv_field(v)));
-    match evaluate(base, &grid.overrides(case), analysis, model) {
-        Ok(v) => {
-            for f in fields {
-                cells.push(match lookup(&v, f) {
+/// One CSV line: the case, its values as written, the fields (numbers as JSON prints them) and
+/// the error.
+fn line(sweep: &Sweep, r: &Row, n_fields: usize) -> String {
+    let mut cells: Vec<String> = vec![r.case.to_string()];
+    cells.extend(sweep.grid().case(r.case).iter().map(|v| csv_field(v)));
+    match &r.outcome {
+        Ok(values) => {
+            for v in values {
+                cells.push(match v {
                     Some(serde_json::Value::Number(x)) => x.to_string(),
                     Some(serde_json::Value::String(s)) => csv_field(s),
                     Some(serde_json::Value::Bool(b)) => b.to_string(),
@@ -319,8 +217,8 @@ fn row(
             cells.push(String::new());
         }
         Err(e) => {
-            cells.extend(fields.iter().map(|_| String::new()));
-            cells.push(csv_field(&e));
+            cells.extend((0..n_fields).map(|_| String::new()));
+            cells.push(csv_field(e));
         }
     }
     let mut line = cells.join(",");

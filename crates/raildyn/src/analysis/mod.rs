@@ -1,6 +1,8 @@
-//! Analyses on the assembled models: steady-state curving (stability and time domain to come).
+//! Analyses on the assembled models: steady-state curving and linear stability (the time domain
+//! to come). They take the typed models of the layers below (`vehicle`, `contact`) and return
+//! plain result structs; they know nothing of the configuration.
 
 pub mod curving;
 pub mod stability;
 
-pub use curving::{CurveCase, CurvingError, CurvingModel, CurvingResult, CurvingState};
+pub use curving::{CurveCase, CurvingError, CurvingResult, CurvingState};

@@ -5,6 +5,7 @@
 //! largest real part of the eigenvalues crosses zero from below, bracketed on a grid and refined by
 //! bisection to 1e-6 relative.
 
+use crate::invalid::InvalidInput;
 use crate::numerics::eigen::{Complex, eigenvalues};
 pub use crate::vehicle::linear::LinearSystem;
 use serde::Serialize;
@@ -14,15 +15,9 @@ use serde::Serialize;
 #[non_exhaustive]
 pub enum StabilityError {
     /// An input breaks its rule.
-    #[error("{name} = {value}: {rule}")]
-    Invalid {
-        /// Input.
-        name: &'static str,
-        /// Value.
-        value: f64,
-        /// Rule.
-        rule: &'static str,
-    },
+    #[error(transparent)]
+    Invalid(#[from] InvalidInput),
+
     /// The mass matrix cannot be inverted.
     #[error("the mass matrix is singular (a degree of freedom without inertia: {dof})")]
     SingularMass {
@@ -112,11 +107,11 @@ impl LinearSystem {
     /// The 2n × 2n state matrix at speed `V`, row-major.
     pub fn state_matrix(&self, speed_m_s: f64) -> Result<Vec<f64>, StabilityError> {
         if !(speed_m_s.is_finite() && speed_m_s > 0.0) {
-            return Err(StabilityError::Invalid {
-                name: "speed_m_s",
-                value: speed_m_s,
-                rule: "must be positive and finite",
-            });
+            return Err(StabilityError::Invalid(InvalidInput::new(
+                "speed_m_s",
+                speed_m_s,
+                "must be positive and finite",
+            )));
         }
         let n = self.n();
         let c: Vec<f64> = (0..n * n)
@@ -244,18 +239,18 @@ impl LinearSystem {
         grid: usize,
     ) -> Result<CriticalSpeed, StabilityError> {
         if !(speed_min_m_s.is_finite() && speed_min_m_s > 0.0) {
-            return Err(StabilityError::Invalid {
-                name: "speed_min_m_s",
-                value: speed_min_m_s,
-                rule: "must be positive and finite",
-            });
+            return Err(StabilityError::Invalid(InvalidInput::new(
+                "speed_min_m_s",
+                speed_min_m_s,
+                "must be positive and finite",
+            )));
         }
         if !(speed_max_m_s.is_finite() && speed_max_m_s > speed_min_m_s) {
-            return Err(StabilityError::Invalid {
-                name: "speed_max_m_s",
-                value: speed_max_m_s,
-                rule: "must be finite and above speed_min_m_s",
-            });
+            return Err(StabilityError::Invalid(InvalidInput::new(
+                "speed_max_m_s",
+                speed_max_m_s,
+                "must be finite and above speed_min_m_s",
+            )));
         }
         let grid = grid.max(2);
         let at = |v: f64| self.stable_at(v);

@@ -1,5 +1,7 @@
 //! Configuration errors: each names the key, the value and the rule, and where the key came from.
 
+use crate::invalid::InvalidInput;
+
 /// Where a configuration key was given.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Location {
@@ -43,15 +45,11 @@ pub enum ConfigError {
         /// Where.
         location: Location,
     },
-    /// A value that breaks a rule of the model.
-    #[error("{key} = {value}: {rule}")]
+    /// A value that breaks a rule of the model (the input's name is the dotted key).
+    #[error("{input}")]
     Invalid {
-        /// Dotted key path.
-        key: String,
-        /// The offending value as written.
-        value: String,
-        /// The rule it breaks.
-        rule: String,
+        /// Key, value as written, rule.
+        input: InvalidInput,
         /// Where.
         location: Location,
     },
@@ -67,11 +65,13 @@ pub enum ConfigError {
 
 impl ConfigError {
     /// Builds an [`ConfigError::Invalid`] with an unknown location.
-    pub fn invalid(key: &str, value: impl ToString, rule: impl Into<String>) -> Self {
+    pub fn invalid(
+        key: &str,
+        value: impl std::fmt::Display,
+        rule: impl Into<std::borrow::Cow<'static, str>>,
+    ) -> Self {
         Self::Invalid {
-            key: key.to_string(),
-            value: value.to_string(),
-            rule: rule.into(),
+            input: InvalidInput::new(key.to_string(), value, rule),
             location: Location::Unknown,
         }
     }
@@ -79,9 +79,8 @@ impl ConfigError {
     /// The key at fault, if any.
     pub fn key(&self) -> Option<&str> {
         match self {
-            Self::UnknownKey { key, .. } | Self::Type { key, .. } | Self::Invalid { key, .. } => {
-                Some(key)
-            }
+            Self::UnknownKey { key, .. } | Self::Type { key, .. } => Some(key),
+            Self::Invalid { input, .. } => Some(&input.name),
             Self::Syntax { .. } | Self::Override { .. } => None,
         }
     }

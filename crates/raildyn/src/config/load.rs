@@ -5,10 +5,11 @@
 //! (value / 1000). `contact.equivalent_conicity` and `contact.wheel_transverse_radius_m` are two
 //! ways to give one quantity: a file's `[contact]` table must hold exactly one of them (or none,
 //! with `model = "profiles"`, which does not use them), and an override of one replaces the
-//! other.
+//! other. The overrides are typed one by one ([`Assignment`]); the whole is validated once.
 
+use super::Config;
 use super::error::{ConfigError, Location};
-use super::{Config, validate};
+use super::param::{Assignment, Unit};
 use std::collections::HashMap;
 use toml::{Table, Value};
 
@@ -19,7 +20,7 @@ pub fn load(file_text: Option<&str>, overrides: &[String]) -> Result<Config, Con
     load_onto(&Config::default(), file_text, overrides)
 }
 
-/// `overrides` applied on top of an existing `base` config (for sweeps: the base is parsed once).
+/// `overrides` applied on top of an existing `base` config, validated.
 pub fn load_over(base: &Config, overrides: &[String]) -> Result<Config, ConfigError> {
     load_onto(base, None, overrides)
 }
@@ -30,129 +31,87 @@ fn load_onto(
     overrides: &[String],
 ) -> Result<Config, ConfigError> {
     let mut origins = Origins::default();
+    let mut config = match file_text {
+        Some(text) => layer_file(base, text, &mut origins)?,
+        None => base.clone(),
+    };
+    // The overrides, each typed by `Assignment` (the one parser of `key=value`).
+    for arg in overrides {
+        let a = Assignment::parse(arg)?;
+        a.apply(&mut config).map_err(|mut e| {
+            e.set_location(Location::Override(arg.clone()));
+            e
+        })?;
+        let si = a.param.key().to_string();
+        if a.unit == Unit::Millimetre {
+            origins.renames.insert(si.clone(), a.key.clone());
+        } else {
+            origins.renames.remove(&si);
+        }
+        origins.sets.insert(si, arg.to_string());
+    }
+    config.validate().map_err(|e| origins.locate(e))?;
+    Ok(config)
+}
+
+/// The file's text layered over `base` (a partial file only changes what it names), not yet
+/// validated; where each key was written goes into `origins`.
+fn layer_file(base: &Config, text: &str, origins: &mut Origins) -> Result<Config, ConfigError> {
     let mut tree = Table::try_from(base).map_err(|e| ConfigError::Syntax {
         message: format!("base configuration: {e}"),
         location: Location::Unknown,
     })?;
-    if let Some(text) = file_text {
-        origins.lines = key_lines(text);
-        let mut file: Table = text.parse().map_err(|e: toml::de::Error| {
-            let line = e.span().map(|s| line_of_offset(text, s.start));
-            ConfigError::Syntax {
-                message: e.message().to_string(),
-                location: line.map_or(Location::Unknown, Location::Line),
-            }
-        })?;
-        convert_mm_table(&mut file, &mut origins).map_err(|e| origins.locate(e))?;
-        if let Some(Value::Table(contact)) = file.get("contact") {
-            let given: Vec<&str> = PAIR
-                .iter()
-                .copied()
-                .filter(|k| contact.contains_key(*k))
-                .collect();
-            // The profile model takes its geometry from the profiles: the pair may be left out.
-            let profiles = contact.get("model").and_then(Value::as_str) == Some("profiles");
-            // (Then the pair keeps its defaults, unused by the profile model.)
-            if given.len() != 1 && !(profiles && given.is_empty()) {
-                let which = if given.is_empty() {
-                    "neither is given"
-                } else {
-                    "both are given"
-                };
-                let mut e = ConfigError::Type {
-                    key: "contact".into(),
-                    message: format!(
-                        "give exactly one of equivalent_conicity and wheel_transverse_radius_m ({which})"
-                    ),
-                    location: Location::Unknown,
-                };
-                let at = if given.len() == 2 {
-                    "contact.wheel_transverse_radius_m"
-                } else {
-                    "contact"
-                };
-                e.set_location(origins.line(at));
-                return Err(e);
-            }
-            if !given.is_empty() {
-                if let Some(Value::Table(dc)) = tree.get_mut("contact") {
-                    for k in PAIR {
-                        dc.remove(k);
-                    }
-                }
-            }
+    origins.lines = key_lines(text);
+    let mut file: Table = text.parse().map_err(|e: toml::de::Error| {
+        let line = e.span().map(|s| line_of_offset(text, s.start));
+        ConfigError::Syntax {
+            message: e.message().to_string(),
+            location: line.map_or(Location::Unknown, Location::Line),
         }
-        merge(&mut tree, file);
-    }
-    for arg in overrides {
-        let (section, key, value) = parse_override(arg)?;
-        let mut one = Table::new();
-        one.insert(key.clone(), value);
-        let mut wrapped = Table::new();
-        wrapped.insert(section.clone(), Value::Table(one));
-        let mut local = Origins::default();
-        convert_mm_table(&mut wrapped, &mut local).map_err(|mut e| {
-            e.set_location(Location::Override(arg.clone()));
-            e
-        })?;
-        let one = match wrapped.remove(&section) {
-            Some(Value::Table(t)) => t,
-            _ => Table::new(),
-        };
-        origins.renames.extend(local.renames);
-        for (k, _) in one.iter() {
-            origins
-                .sets
-                .insert(format!("{section}.{k}"), arg.to_string());
+    })?;
+    convert_mm_table(&mut file, origins).map_err(|e| origins.locate(e))?;
+    if let Some(Value::Table(contact)) = file.get("contact") {
+        let given: Vec<&str> = PAIR
+            .iter()
+            .copied()
+            .filter(|k| contact.contains_key(*k))
+            .collect();
+        // The profile model takes its geometry from the profiles: the pair may be left out
+        // (then it keeps its defaults, unused by the profile model).
+        let profiles = contact.get("model").and_then(Value::as_str) == Some("profiles");
+        if given.len() != 1 && !(profiles && given.is_empty()) {
+            let which = if given.is_empty() {
+                "neither is given"
+            } else {
+                "both are given"
+            };
+            let mut e = ConfigError::Type {
+                key: "contact".into(),
+                message: format!(
+                    "give exactly one of equivalent_conicity and wheel_transverse_radius_m ({which})"
+                ),
+                location: Location::Unknown,
+            };
+            let at = if given.len() == 2 {
+                "contact.wheel_transverse_radius_m"
+            } else {
+                "contact"
+            };
+            e.set_location(origins.line(at));
+            return Err(e);
         }
-        if section == "contact" && one.keys().any(|k| PAIR.contains(&k.as_str())) {
+        if !given.is_empty() {
             if let Some(Value::Table(dc)) = tree.get_mut("contact") {
                 for k in PAIR {
                     dc.remove(k);
                 }
             }
         }
-        let mut wrapped = Table::new();
-        wrapped.insert(section, Value::Table(one));
-        merge(&mut tree, wrapped);
     }
+    merge(&mut tree, file);
     check_finite(&tree, "").map_err(|e| origins.locate(e))?;
-    let config: Config = serde_path_to_error::deserialize(Value::Table(tree))
-        .map_err(|e| origins.locate(deserialize_error(&e)))?;
-    validate::validate(&config).map_err(|e| origins.locate(e))?;
-    Ok(config)
-}
-
-/// Splits `section.key=value` and parses the value as TOML (a bare word is a string).
-pub fn parse_override(arg: &str) -> Result<(String, String, Value), ConfigError> {
-    let refuse = |reason: &str| ConfigError::Override {
-        arg: arg.to_string(),
-        reason: reason.to_string(),
-    };
-    let (path, raw) = arg
-        .split_once('=')
-        .ok_or_else(|| refuse("expected section.key=value, e.g. track.curve_radius_m=500"))?;
-    let parts: Vec<&str> = path.trim().split('.').collect();
-    let [section, key] = parts.as_slice() else {
-        return Err(refuse(
-            "the key must be section.key, e.g. track.curve_radius_m",
-        ));
-    };
-    if section.is_empty() || key.is_empty() {
-        return Err(refuse(
-            "the key must be section.key, e.g. track.curve_radius_m",
-        ));
-    }
-    let raw = raw.trim();
-    if raw.is_empty() {
-        return Err(refuse("the value is empty"));
-    }
-    let value = format!("v = {raw}")
-        .parse::<Table>()
-        .ok()
-        .and_then(|mut t| t.remove("v"))
-        .unwrap_or_else(|| Value::String(raw.to_string()));
-    Ok((section.to_string(), key.to_string(), value))
+    serde_path_to_error::deserialize(Value::Table(tree))
+        .map_err(|e| origins.locate(deserialize_error(&e)))
 }
 
 #[derive(Default)]
@@ -186,12 +145,10 @@ impl Origins {
                 Some(arg) => Location::Override(arg.clone()),
                 None => self.line(&key),
             };
-            if let (
-                ConfigError::Invalid { key: k, .. } | ConfigError::Type { key: k, .. },
-                Some(w),
-            ) = (&mut e, self.renames.get(&key))
-            {
-                *k = w.clone();
+            match (&mut e, self.renames.get(&key)) {
+                (ConfigError::Type { key: k, .. }, Some(w)) => *k = w.clone(),
+                (ConfigError::Invalid { input, .. }, Some(w)) => input.name = w.clone().into(),
+                _ => {}
             }
             e.set_location(at);
         }

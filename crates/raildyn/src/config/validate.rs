@@ -1,6 +1,8 @@
 //! The rules a [`Config`] must satisfy. Each error names the key, the value and the rule.
 
-use super::{Config, ConfigError, ContactModel, CreepCoefficients};
+use super::{CoefficientsFrom, Config, ConfigError, ContactModel};
+use crate::contact::TwoArc;
+use crate::creep::{Fastsim, Polach};
 use std::f64::consts::FRAC_PI_2;
 
 fn positive(key: &str, v: f64) -> Result<(), ConfigError> {
@@ -134,27 +136,40 @@ fn validate_creep(c: &Config) -> Result<(), ConfigError> {
     ];
     for (key, v) in given {
         match (cr.coefficients, v) {
-            (CreepCoefficients::Given, None) => {
+            (CoefficientsFrom::Given, None) => {
                 return Err(ConfigError::Type {
                     key: key.into(),
                     message: "required when creep.coefficients = \"given\"".into(),
                     location: super::Location::Unknown,
                 });
             }
-            (CreepCoefficients::Given, Some(x)) => non_negative(key, x)?,
-            (CreepCoefficients::Hertz, Some(x)) => {
+            (CoefficientsFrom::Given, Some(x)) => non_negative(key, x)?,
+            (CoefficientsFrom::Hertz, Some(x)) => {
                 return Err(ConfigError::invalid(
                     key,
                     x,
                     "is only used when creep.coefficients = \"given\" (it is \"hertz\")",
                 ));
             }
-            (CreepCoefficients::Hertz, None) => {}
+            (CoefficientsFrom::Hertz, None) => {}
         }
     }
-    c.polach().map_err(|e| creep_key(&e))?;
-    c.fastsim().map_err(|e| creep_key(&e))?;
-    if cr.coefficients == CreepCoefficients::Hertz && c.contact.model == ContactModel::Conical {
+    // What the creep layer refuses, as config errors (the model layer builds these the same way).
+    Polach::new(
+        cr.polach_ka,
+        cr.polach_ks,
+        cr.polach_friction_ratio,
+        cr.polach_friction_decay_s_m,
+    )
+    .map_err(|e| creep_key(&e))?;
+    Fastsim::new(
+        cr.fastsim_cells_x,
+        cr.fastsim_cells_y,
+        cr.fastsim_bound,
+        cr.fastsim_grid_layout,
+    )
+    .map_err(|e| creep_key(&e))?;
+    if cr.coefficients == CoefficientsFrom::Hertz && c.contact.model == ContactModel::Conical {
         return Err(ConfigError::Type {
             key: "creep.coefficients".into(),
             message: "\"hertz\" needs a contact curvature, and the conical model's knife-edge rails have none; use coefficients = \"given\" with f11_n, f22_n, f23_n_m, f33_n_m2".into(),
@@ -167,13 +182,13 @@ fn validate_creep(c: &Config) -> Result<(), ConfigError> {
 /// A creep-layer parameter error as a config error on its `creep.` key.
 fn creep_key(e: &crate::creep::CreepError) -> ConfigError {
     match e {
-        crate::creep::CreepError::Invalid { name, value, rule } => {
-            let key = match *name {
+        crate::creep::CreepError::Invalid(i) => {
+            let key = match i.name.as_ref() {
                 "grid_nx" => "creep.fastsim_cells_x".to_string(),
                 "grid_ny" => "creep.fastsim_cells_y".to_string(),
                 other => format!("creep.{other}"),
             };
-            ConfigError::invalid(&key, value, *rule)
+            ConfigError::invalid(&key, &i.value, i.rule.clone())
         }
         other => ConfigError::invalid("creep", "", other.to_string()),
     }
@@ -362,7 +377,13 @@ fn validate_contact(c: &Config) -> Result<(), ConfigError> {
         }
     }
     // Guard the remaining cases of the contact layer (none expected after the rules above).
-    c.two_arc()
-        .map_err(|e| ConfigError::invalid("contact", "", e.to_string()))?;
+    TwoArc::from_tread(
+        w.rolling_radius_m,
+        w.contact_half_distance_m,
+        k.rail_transverse_radius_m,
+        delta,
+        k.tread(),
+    )
+    .map_err(|e| ConfigError::invalid("contact", "", e.to_string()))?;
     Ok(())
 }

@@ -11,6 +11,7 @@
 //! Hertz-based creep coefficients cannot be used with this model.
 
 use super::{ContactError, ContactGeometry, WheelContact, WheelsetContact, check_input};
+use crate::invalid::InvalidInput;
 
 /// Conical wheels of conicity `γe` on knife-edge rails.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,11 +33,11 @@ impl Conical {
             ("equivalent_conicity", conicity),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(ContactError::InvalidParameter {
+                return Err(ContactError::InvalidParameter(InvalidInput::new(
                     name,
-                    value: v,
-                    rule: "must be positive and finite",
-                });
+                    v,
+                    "must be positive and finite",
+                )));
             }
         }
         Ok(Self { r0, e0, conicity })

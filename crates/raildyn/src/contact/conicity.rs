@@ -69,7 +69,26 @@ pub enum DeltaRError {
     },
 }
 
+/// The range over which [`DeltaR::of_geometry`] samples a geometry by default, m: ±10 mm at
+/// 0.05 mm, the range and step of the profile contact table (EN 15302 amplitudes go to 7.5 mm).
+pub const GEOMETRY_RANGE_M: (f64, f64) = (0.010, 0.00005);
+
 impl DeltaR {
+    /// Δr of a contact geometry without yaw at `−y_max, …, y_max` by `step` (m); shifts the
+    /// geometry refuses (beyond a tread's domain) are left out.
+    pub fn of_geometry(
+        geometry: &dyn super::ContactGeometry,
+        y_max_m: f64,
+        step_m: f64,
+    ) -> Result<Self, String> {
+        let ys = super::symmetric_grid(y_max_m, step_m).map_err(|e| e.to_string())?;
+        let pts: Vec<(f64, f64)> = ys
+            .iter()
+            .filter_map(|&y| geometry.evaluate(y, 0.0).ok().map(|c| (y, c.delta_r_m())))
+            .collect();
+        Self::new(&pts).map_err(|e| e.to_string())
+    }
+
     /// Validated table from `(y, Δr)` pairs in metres, y strictly ascending.
     pub fn new(points: &[(f64, f64)]) -> Result<Self, DeltaRError> {
         if points.len() < 3 {

@@ -12,6 +12,7 @@
 
 pub mod conical;
 pub mod conicity;
+pub mod flange;
 pub mod profile_search;
 pub mod profile_table;
 pub mod profile_wheelset;
@@ -24,6 +25,7 @@ pub use two_arc::{TreadShape, TwoArc, TwoArcConstants};
 pub use two_arc_exact::TwoArcExact;
 pub use two_arc_linear::TwoArcLinear;
 
+use crate::invalid::InvalidInput;
 use serde::Serialize;
 
 /// Principal curvatures at one contact point, as Hertz needs them (1/m).
@@ -98,15 +100,9 @@ impl WheelsetContact {
 #[non_exhaustive]
 pub enum ContactError {
     /// A geometric parameter violates its rule.
-    #[error("invalid contact parameter {name} = {value}: {rule}")]
-    InvalidParameter {
-        /// Parameter (config key) name.
-        name: &'static str,
-        /// Offending value.
-        value: f64,
-        /// The rule it breaks.
-        rule: &'static str,
-    },
+    #[error("invalid contact parameter {0}")]
+    InvalidParameter(InvalidInput),
+
     /// A wheel or rail profile could not be loaded or placed.
     #[error("{key}: {message}")]
     Profile {
@@ -213,26 +209,26 @@ impl ContactRow {
 /// `y_max` is a multiple of `step`), computed as `i·step` so that mirror points are exact.
 pub fn symmetric_grid(y_max_m: f64, step_m: f64) -> Result<Vec<f64>, ContactError> {
     if !(step_m.is_finite() && step_m > 0.0) {
-        return Err(ContactError::InvalidParameter {
-            name: "y_step",
-            value: step_m,
-            rule: "must be a positive finite length",
-        });
+        return Err(ContactError::InvalidParameter(InvalidInput::new(
+            "y_step",
+            step_m,
+            "must be a positive finite length",
+        )));
     }
     if !(y_max_m.is_finite() && y_max_m >= 0.0) {
-        return Err(ContactError::InvalidParameter {
-            name: "y_max",
-            value: y_max_m,
-            rule: "must be a non-negative finite length",
-        });
+        return Err(ContactError::InvalidParameter(InvalidInput::new(
+            "y_max",
+            y_max_m,
+            "must be a non-negative finite length",
+        )));
     }
     let n = (y_max_m / step_m + 1e-9).floor();
     if n > 1.0e6 {
-        return Err(ContactError::InvalidParameter {
-            name: "y_step",
-            value: step_m,
-            rule: "gives more than 2 000 001 rows; use a larger step",
-        });
+        return Err(ContactError::InvalidParameter(InvalidInput::new(
+            "y_step",
+            step_m,
+            "gives more than 2 000 001 rows; use a larger step",
+        )));
     }
     let n = n as i64;
     Ok((-n..=n).map(|i| i as f64 * step_m).collect())

@@ -7,6 +7,7 @@ use super::profile_wheelset::ProfileWheelset;
 use super::{
     ContactCurvatures, ContactError, ContactGeometry, WheelContact, WheelsetContact, check_input,
 };
+use crate::invalid::InvalidInput;
 use crate::numerics::spline::CubicSpline;
 
 /// A contact table over the shift: rows solved at the requested shifts, the jumps of the contact
@@ -257,11 +258,11 @@ impl ContactTable {
                 .windows(2)
                 .any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater))
         {
-            return Err(ContactError::InvalidParameter {
-                name: "contact table",
-                value: ys.len() as f64,
-                rule: "needs at least 3 ascending shifts",
-            });
+            return Err(ContactError::InvalidParameter(InvalidInput::new(
+                "contact table",
+                ys.len() as f64,
+                "needs at least 3 ascending shifts",
+            )));
         }
         let mut tab = Tabulator {
             wheelset,
@@ -305,11 +306,13 @@ impl ContactTable {
                 (0..COLUMNS)
                     .map(|j| {
                         let col: Vec<f64> = part.iter().map(|n| n.row[j]).collect();
-                        CubicSpline::new(&x, &col).ok_or(ContactError::InvalidParameter {
-                            name: "contact table",
-                            value: x.len() as f64,
-                            rule: "a stretch between jumps is not ascending in the shift",
-                        })
+                        CubicSpline::new(&x, &col).ok_or(ContactError::InvalidParameter(
+                            InvalidInput::new(
+                                "contact table",
+                                x.len() as f64,
+                                "a stretch between jumps is not ascending in the shift",
+                            ),
+                        ))
                     })
                     .collect::<Result<Vec<_>, _>>()
                     .map(Columns::Splines)?

@@ -12,7 +12,8 @@
 //! `γe = K/(1 − R'·κ)`, and its inverse (the nomenclature's `R = f(β, δ0, γe, e0, r0)`) is
 //! `κ = (1 − K/γe)/R'`, which has no pole. In terms of `R` the pole sits at `γe = K`.
 
-use super::ContactError;
+use super::{ContactError, ContactGeometry};
+use crate::invalid::InvalidInput;
 use serde::Serialize;
 
 /// Shape of the wheel tread arc.
@@ -42,6 +43,47 @@ pub struct TwoArcConstants {
     pub tread_shape: TreadShape,
 }
 
+/// How the wheel tread of a two-arc pair is given: by the equivalent conicity `γe` it makes
+/// (the paper's way, R from eq. 4) or by its transverse radius `R`, m (negative: convex).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Tread {
+    /// `γe`.
+    Conicity(f64),
+    /// `R`, m.
+    WheelRadius(f64),
+}
+
+impl TwoArcConstants {
+    /// The constants of any geometry, read off it at the centre: γe and Γ as the slopes
+    /// `dΔr/dy / 2` and `dψ/dy` by central differences at ±0.1 mm (a table's step), R from the
+    /// left wheel's lateral curvature at the centred contact (`R = −1/κ`, straight below
+    /// |κ| = 1e-9 1/m), δ'0 the centred contact angle. For a table of real profiles, whose
+    /// contact may jump near the centre, these slopes span ±0.1 mm.
+    pub fn of_geometry(geometry: &dyn ContactGeometry) -> Result<Self, ContactError> {
+        let h = 1e-4;
+        let (p, m, c) = (
+            geometry.evaluate(h, 0.0)?,
+            geometry.evaluate(-h, 0.0)?,
+            geometry.evaluate(0.0, 0.0)?,
+        );
+        let kappa = c.left.curvatures.map_or(0.0, |k| k.wheel_lateral_per_m);
+        let (radius, shape) = if kappa.abs() < 1e-9 {
+            (f64::INFINITY, TreadShape::Straight)
+        } else if kappa < 0.0 {
+            (-1.0 / kappa, TreadShape::Concave)
+        } else {
+            (-1.0 / kappa, TreadShape::Convex)
+        };
+        Ok(Self {
+            equivalent_conicity: (p.delta_r_m() - m.delta_r_m()) / (4.0 * h),
+            roll_coefficient: (p.roll_rad - m.roll_rad) / (2.0 * h),
+            wheel_transverse_radius_m: radius,
+            effective_contact_angle_rad: c.left.contact_angle_rad,
+            tread_shape: shape,
+        })
+    }
+}
+
 /// Geometry of a two-arc wheel/rail pair (both wheels alike, mirrored).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TwoArc {
@@ -58,10 +100,24 @@ pub struct TwoArc {
 }
 
 fn invalid(name: &'static str, value: f64, rule: &'static str) -> ContactError {
-    ContactError::InvalidParameter { name, value, rule }
+    ContactError::InvalidParameter(InvalidInput::new(name, value, rule))
 }
 
 impl TwoArc {
+    /// Builds the pair from its tread given either way ([`Tread`]).
+    pub fn from_tread(
+        r0: f64,
+        e0: f64,
+        rail_radius: f64,
+        delta0: f64,
+        tread: Tread,
+    ) -> Result<Self, ContactError> {
+        match tread {
+            Tread::Conicity(g) => Self::from_conicity(r0, e0, rail_radius, delta0, g),
+            Tread::WheelRadius(r) => Self::from_wheel_radius(r0, e0, rail_radius, delta0, r),
+        }
+    }
+
     /// Builds the pair from the wheel transverse radius `R` (m; negative for a convex tread).
     pub fn from_wheel_radius(
         r0: f64,

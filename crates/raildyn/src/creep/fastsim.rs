@@ -17,10 +17,12 @@
 //! `μ·(3N/(2πab))·√(1 − x²/a² − y²/b²)` (Vollebregt's advice); both integrate to `μN`.
 
 use super::{CreepError, CreepForces, CreepInput, CreepLaw};
+use crate::invalid::InvalidInput;
 use std::f64::consts::PI;
 
-/// The traction bound of FASTSIM.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The traction bound of FASTSIM (`creep.fastsim_bound`: `parabolic`, `elliptic`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum TractionBound {
     /// Kalker's parabolic bound.
     Parabolic,
@@ -28,8 +30,9 @@ pub enum TractionBound {
     Elliptic,
 }
 
-/// How the ellipse is cut into cells.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// How the ellipse is cut into cells (`creep.fastsim_grid_layout`: `strips`, `contact`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum GridLayout {
     /// Kalker's strips: `ny` strips, each cut into `nx` cells of its own length, marching from the
     /// exact leading edge. Converges as O(1/n²) to the continuum simplified theory.
@@ -76,11 +79,11 @@ impl Fastsim {
     ) -> Result<Self, CreepError> {
         for (name, n) in [("grid_nx", nx), ("grid_ny", ny)] {
             if !(1..=10_000).contains(&n) {
-                return Err(CreepError::Invalid {
+                return Err(CreepError::Invalid(InvalidInput::new(
                     name,
-                    value: n as f64,
-                    rule: "must lie in 1 … 10 000",
-                });
+                    n as f64,
+                    "must lie in 1 … 10 000",
+                )));
             }
         }
         Ok(Self {

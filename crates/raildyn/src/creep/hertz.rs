@@ -12,6 +12,7 @@
 //! `dN/dδ = 3N/(2δ)`. The second form of the curvature ratio has no cancellation near `g = 1`.
 
 use super::{CreepError, positive};
+use crate::invalid::InvalidInput;
 use crate::numerics::elliptic::{Elliptic, complete_elliptic};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -86,11 +87,11 @@ pub fn axis_ratio(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError> {
         + (3.0 * s2 - 2.0 * s) * d1)
         .min(-1e-12);
     let g0 = ln_g.exp().min(1.0);
-    let fail = CreepError::Invalid {
-        name: "curvature_ratio",
-        value: curvature_ratio,
-        rule: "internal: elliptic integrals failed",
-    };
+    let fail = CreepError::Invalid(InvalidInput::new(
+        "curvature_ratio",
+        curvature_ratio,
+        "internal: elliptic integrals failed",
+    ));
     let el0 = complete_elliptic(g0).ok_or(fail.clone())?;
     if g0 >= 1.0 {
         return Ok((1.0, el0));
@@ -104,11 +105,11 @@ pub fn axis_ratio(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError> {
 /// The direct solve of [`axis_ratio`] (a secant in ln g, bracketed fallback).
 fn axis_ratio_direct(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError> {
     if !(curvature_ratio.is_finite() && curvature_ratio >= 1.0) {
-        return Err(CreepError::Invalid {
-            name: "curvature_ratio",
-            value: curvature_ratio,
-            rule: "must be finite and at least 1",
-        });
+        return Err(CreepError::Invalid(InvalidInput::new(
+            "curvature_ratio",
+            curvature_ratio,
+            "must be finite and at least 1",
+        )));
     }
     let ratio_at = |g: f64| -> Option<(f64, Elliptic)> {
         let el = complete_elliptic(g)?;
@@ -117,11 +118,11 @@ fn axis_ratio_direct(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError
     if curvature_ratio == 1.0 {
         return complete_elliptic(1.0)
             .map(|el| (1.0, el))
-            .ok_or(CreepError::Invalid {
-                name: "curvature_ratio",
-                value: curvature_ratio,
-                rule: "internal: elliptic integrals failed",
-            });
+            .ok_or(CreepError::Invalid(InvalidInput::new(
+                "curvature_ratio",
+                curvature_ratio,
+                "internal: elliptic integrals failed",
+            )));
     }
     // Secant in x = ln g on ln(ratio(g)) − ln(target), started at g ≈ ratio^(−2/3) (within a few
     // per cent over the whole range); it converges in a handful of steps. ratio(g) falls
@@ -162,21 +163,21 @@ fn axis_ratio_direct(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError
         f_lo = f(x_lo).map(|v| v.0).unwrap_or(f64::NAN);
         guard += 1;
         if guard > 30 || x_lo < -700.0 {
-            return Err(CreepError::Invalid {
-                name: "curvature_ratio",
-                value: curvature_ratio,
-                rule: "too large: the contact ellipse degenerates",
-            });
+            return Err(CreepError::Invalid(InvalidInput::new(
+                "curvature_ratio",
+                curvature_ratio,
+                "too large: the contact ellipse degenerates",
+            )));
         }
     }
     let mut side = 0i8;
     for _ in 0..100 {
         let x = (x_lo * f_hi - x_hi * f_lo) / (f_hi - f_lo);
-        let (fx, el) = f(x).ok_or(CreepError::Invalid {
-            name: "curvature_ratio",
-            value: curvature_ratio,
-            rule: "internal: elliptic integrals failed",
-        })?;
+        let (fx, el) = f(x).ok_or(CreepError::Invalid(InvalidInput::new(
+            "curvature_ratio",
+            curvature_ratio,
+            "internal: elliptic integrals failed",
+        )))?;
         if fx.abs() < tol || (x_hi - x_lo).abs() < tol {
             return Ok((x.exp(), el));
         }
@@ -196,11 +197,11 @@ fn axis_ratio_direct(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError
             side = -1;
         }
     }
-    Err(CreepError::Invalid {
-        name: "curvature_ratio",
-        value: curvature_ratio,
-        rule: "internal: the semi-axis ratio did not converge",
-    })
+    Err(CreepError::Invalid(InvalidInput::new(
+        "curvature_ratio",
+        curvature_ratio,
+        "internal: the semi-axis ratio did not converge",
+    )))
 }
 
 /// Hertz solution for curvature half-sums `A` (rolling) and `B` (lateral) in 1/m, normal load
@@ -214,21 +215,21 @@ pub fn hertz(
 ) -> Result<HertzContact, CreepError> {
     for (name, v) in [("A", a_per_m), ("B", b_per_m)] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(CreepError::Invalid {
+            return Err(CreepError::Invalid(InvalidInput::new(
                 name,
-                value: v,
-                rule: "the relative curvature must be positive (convex): no Hertz contact otherwise",
-            });
+                v,
+                "the relative curvature must be positive (convex): no Hertz contact otherwise",
+            )));
         }
     }
     positive("normal_load_n", normal_load_n)?;
     positive("youngs_modulus_pa", youngs_modulus_pa)?;
     if !(0.0..0.5).contains(&poisson_ratio) {
-        return Err(CreepError::Invalid {
-            name: "poisson_ratio",
-            value: poisson_ratio,
-            rule: "must lie in [0, 0.5)",
-        });
+        return Err(CreepError::Invalid(InvalidInput::new(
+            "poisson_ratio",
+            poisson_ratio,
+            "must lie in [0, 0.5)",
+        )));
     }
     let (small, large) = if a_per_m <= b_per_m {
         (a_per_m, b_per_m)

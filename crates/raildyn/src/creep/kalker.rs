@@ -10,6 +10,7 @@
 
 use super::kalker_table::{A_OVER_B, B_OVER_A};
 use super::{CreepError, positive};
+use crate::invalid::InvalidInput;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -71,11 +72,11 @@ impl CreepCoefficients {
             ("f33_n_m2", self.f33_n_m2),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(CreepError::Invalid {
+                return Err(CreepError::Invalid(InvalidInput::new(
                     name,
-                    value: v,
-                    rule: "must be finite and non-negative",
-                });
+                    v,
+                    "must be finite and non-negative",
+                )));
             }
         }
         Ok(())
@@ -91,11 +92,11 @@ pub fn shear_modulus(youngs_modulus_pa: f64, poisson_ratio: f64) -> f64 {
 pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> Result<KalkerCoefficients, CreepError> {
     positive("a_over_b", a_over_b)?;
     if !(0.0..0.5).contains(&nu) {
-        return Err(CreepError::Invalid {
-            name: "poisson_ratio",
-            value: nu,
-            rule: "must lie in [0, 0.5)",
-        });
+        return Err(CreepError::Invalid(InvalidInput::new(
+            "poisson_ratio",
+            nu,
+            "must lie in [0, 0.5)",
+        )));
     }
     let (g, table) = if a_over_b <= 1.0 {
         (a_over_b, &A_OVER_B)

@@ -20,6 +20,7 @@ pub use linear::LinearKalker;
 pub use polach::Polach;
 pub use shen_hedrick_elkins::ShenHedrickElkins;
 
+use crate::invalid::InvalidInput;
 use serde::Serialize;
 
 /// Everything a creep law needs at one contact.
@@ -78,15 +79,8 @@ pub trait CreepLaw: Send + Sync {
 #[non_exhaustive]
 pub enum CreepError {
     /// An input violates its rule.
-    #[error("{name} = {value}: {rule}")]
-    Invalid {
-        /// Input name.
-        name: &'static str,
-        /// Offending value.
-        value: f64,
-        /// Rule.
-        rule: &'static str,
-    },
+    #[error(transparent)]
+    Invalid(#[from] InvalidInput),
     /// Kalker's C33 is only tabulated for 0.1 ≤ a/b ≤ 10.
     #[error(
         "C33 at a/b = {a_over_b} is outside Kalker's table (0.1 ≤ a/b ≤ 10), and raildyn has no slender-ellipse asymptote for it"
@@ -101,11 +95,11 @@ pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), CreepError>
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(CreepError::Invalid {
+        Err(CreepError::Invalid(InvalidInput::new(
             name,
             value,
-            rule: "must be positive and finite",
-        })
+            "must be positive and finite",
+        )))
     }
 }
 
@@ -119,11 +113,11 @@ impl CreepInput {
             ("speed_m_s", self.speed_m_s),
         ] {
             if !v.is_finite() {
-                return Err(CreepError::Invalid {
+                return Err(CreepError::Invalid(InvalidInput::new(
                     name,
-                    value: v,
-                    rule: "must be finite",
-                });
+                    v,
+                    "must be finite",
+                )));
             }
         }
         positive("normal_load_n", self.normal_load_n)?;

@@ -22,6 +22,7 @@
 
 use super::linear::linear_forces;
 use super::{CreepError, CreepForces, CreepInput, CreepLaw};
+use crate::invalid::InvalidInput;
 use std::f64::consts::PI;
 
 /// Polach's law with its parameters.
@@ -57,7 +58,8 @@ impl Polach {
         friction_ratio: f64,
         friction_decay_s_m: f64,
     ) -> Result<Self, CreepError> {
-        let bad = |name, value, rule| Err(CreepError::Invalid { name, value, rule });
+        let bad =
+            |name, value, rule| Err(CreepError::Invalid(InvalidInput::new(name, value, rule)));
         if !(ka.is_finite() && ka > 0.0 && ka <= 1.0) {
             return bad("polach_ka", ka, "must lie in (0, 1]");
         }

@@ -4,5 +4,6 @@ pub mod dense;
 pub mod eigen;
 pub mod elliptic;
 pub mod golden;
+pub mod newton;
 pub mod smoothing;
 pub mod spline;

@@ -58,34 +58,3 @@ pub fn centred_offset(rail: &Profile, gauge_m: f64, back_to_back_m: f64) -> Opti
     let s_g = gauge_point(rail)?;
     Some(back_to_back_m / 2.0 + 0.070 - (gauge_m / 2.0 - s_g))
 }
-
-/// `(points (y, Δr) in m, first shift with flange contact)` of [`no_roll_delta_r`].
-pub type NoRollDeltaR = (Vec<(f64, f64)>, Option<f64>);
-
-/// `Δr(y)` without wheelset roll (EN 15302) of `wheel` on `rail` placed at `gauge_m` and
-/// `back_to_back_m`, at `y = −n·step … n·step`; also the first shift y > 0 at which the contact
-/// of the wheel the wheelset moves toward lies on the flange (S < −30 mm). `None` when the rail
-/// has no gauge point or the profiles do not touch at some shift.
-pub fn no_roll_delta_r(
-    wheel: &Profile,
-    rail: &Profile,
-    gauge_m: f64,
-    back_to_back_m: f64,
-    n: usize,
-    step_m: f64,
-) -> Option<NoRollDeltaR> {
-    let off = centred_offset(rail, gauge_m, back_to_back_m)?;
-    let mut pts = Vec::with_capacity(2 * n + 1);
-    let mut flange_from = None;
-    let n = n as i64;
-    for i in -n..=n {
-        let y = i as f64 * step_m;
-        let toward = crate::contact::profile_search::contact(wheel, rail, off + y)?;
-        let other = crate::contact::profile_search::contact(wheel, rail, off - y)?;
-        if y > 0.0 && flange_from.is_none() && toward.wheel_position_m < -0.030 {
-            flange_from = Some(y);
-        }
-        pts.push((y, other.wheel_height_m - toward.wheel_height_m));
-    }
-    Some((pts, flange_from))
-}

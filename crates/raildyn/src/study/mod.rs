@@ -1,5 +1,10 @@
-//! Parameter studies on top of the analyses: the paper's figures.
+//! Parameter studies on top of the analyses: the paper's figures and its whole study as data
+//! ([`report::paper_study`]), and sweeps of any analysis over a grid of typed parameters.
 
+pub mod figure;
 pub mod paper_curving;
+pub mod paper_profiles;
 pub mod paper_stability;
+pub mod report;
+mod report_verdicts;
 pub mod sweep;

@@ -5,9 +5,10 @@
 //! shape that eq. (4) gives for its (β, γe) — the paper does not say that most of its β turn the
 //! wheel into a convex (R < 0) tread — and a point that does not solve keeps its error text.
 
-use crate::analysis::curving::{CurveCase, CurvingResult};
-use crate::config::{Config, ConfigError};
+use crate::analysis::curving::{self, CurvingResult, CurvingState};
+use crate::config::{Config, Param};
 use crate::contact::TreadShape;
+use crate::model::{self, Model};
 use serde::Serialize;
 
 /// The paper's rail inclinations, degrees (Figures 5–9).
@@ -26,13 +27,18 @@ pub enum SweepParameter {
 }
 
 impl SweepParameter {
+    /// The parameter it sets.
+    pub fn param(self) -> Param {
+        match self {
+            Self::CurveRadius => Param::TrackCurveRadiusM,
+            Self::PrimaryLongitudinalStiffness => Param::PrimaryLongitudinalStiffnessNM,
+            Self::EquivalentConicity => Param::ContactEquivalentConicity,
+        }
+    }
+
     /// The config key it sets.
     pub fn key(self) -> &'static str {
-        match self {
-            Self::CurveRadius => "track.curve_radius_m",
-            Self::PrimaryLongitudinalStiffness => "primary.longitudinal_stiffness_n_m",
-            Self::EquivalentConicity => "contact.equivalent_conicity",
-        }
+        self.param().key()
     }
 }
 
@@ -83,103 +89,84 @@ pub struct CurvingFigure {
     pub series: Vec<CurvingSeries>,
 }
 
-/// Sweeps `parameter` over `values` for each β (rad), on top of `base` with `fixed` overrides.
+/// Sweeps `parameter` over `values` for each β (rad), on top of `base` with `fixed` changes.
+/// A β whose config is refused gives a series of failed points carrying the reason.
 pub fn sweep(
     base: &Config,
-    fixed: &[(&str, f64)],
+    fixed: &[(Param, f64)],
     parameter: SweepParameter,
     values: &[f64],
     betas_rad: &[f64],
-) -> Result<Vec<CurvingSeries>, ConfigError> {
-    let text = toml::to_string(base).map_err(|e| ConfigError::Syntax {
-        message: e.to_string(),
-        location: crate::config::Location::Unknown,
-    })?;
-    let mut series = Vec::with_capacity(betas_rad.len());
-    for &beta in betas_rad {
-        let mut sets: Vec<String> = fixed.iter().map(|(k, v)| format!("{k}={v:e}")).collect();
-        sets.push(format!("track.rail_inclination_rad={beta:e}"));
-        let points = match crate::config::load(Some(&text), &sets) {
-            Err(e) => values
+) -> Vec<CurvingSeries> {
+    betas_rad
+        .iter()
+        .map(|&beta| {
+            let changes = fixed
                 .iter()
-                .map(|&x| failed(x, e.to_string(), None))
-                .collect(),
-            Ok(cfg) => series_points(&cfg, &text, &sets, parameter, values),
-        };
-        series.push(CurvingSeries {
-            beta_rad: beta,
-            beta_deg: beta.to_degrees(),
-            points,
-        });
-    }
-    Ok(series)
+                .copied()
+                .chain([(Param::TrackRailInclinationRad, beta)]);
+            let points = match base.with_all(changes) {
+                Err(e) => values
+                    .iter()
+                    .map(|&x| failed(x, e.to_string(), None))
+                    .collect(),
+                Ok(cfg) => series_points(cfg, parameter, values),
+            };
+            CurvingSeries {
+                beta_rad: beta,
+                beta_deg: beta.to_degrees(),
+                points,
+            }
+        })
+        .collect()
 }
 
-/// One series. Radius and Kx change only the curve or the bogie (the model is built once); the
-/// conicity changes the geometry, so each point rebuilds the config and model.
-fn series_points(
-    cfg: &Config,
-    text: &str,
-    sets: &[String],
-    parameter: SweepParameter,
-    values: &[f64],
-) -> Vec<CurvingPoint> {
-    let model = cfg.curving_model();
-    let shape = cfg
-        .two_arc()
+/// The tread shape and wheel radius eq. (4) gives for a config's (β, γe).
+fn tread(cfg: &Config) -> Option<(TreadShape, f64)> {
+    model::two_arc(cfg)
         .ok()
-        .map(|a| (a.tread_shape(), a.wheel_radius()));
+        .map(|a| (a.tread_shape(), a.wheel_radius()))
+}
+
+/// One point: the config for `x` (the geometry reused unless x changes it), solved from `warm`.
+fn point(
+    base: &Model,
+    parameter: SweepParameter,
+    x: f64,
+    warm: Option<&CurvingState>,
+) -> Result<(CurvingResult, Option<(TreadShape, f64)>), String> {
+    let cfg = base
+        .config()
+        .with(parameter.param(), x)
+        .map_err(|e| e.to_string())?;
+    let shape = tread(&cfg);
+    let model = if parameter.param().shapes_contact_geometry() {
+        Model::new(cfg).map_err(|e| e.to_string())?
+    } else {
+        Model::with_geometry(cfg, base.geometry().clone())
+    };
+    let bogie = model.bogie().map_err(|e| e.to_string())?;
+    curving::solve(&bogie, &model.curve_case(), warm)
+        .map(|r| (r, shape))
+        .map_err(|e| e.to_string())
+}
+
+/// One series, warm-started along its x values (cold again after a failed point).
+fn series_points(cfg: Config, parameter: SweepParameter, values: &[f64]) -> Vec<CurvingPoint> {
+    let shape = tread(&cfg);
+    let base = match Model::new(cfg) {
+        Ok(m) => m,
+        Err(e) => {
+            return values
+                .iter()
+                .map(|&x| failed(x, e.to_string(), shape))
+                .collect();
+        }
+    };
     let mut warm = None;
     let mut points = Vec::with_capacity(values.len());
     for &x in values {
-        let outcome: Result<(CurvingResult, Option<(TreadShape, f64)>), String> = match parameter {
-            SweepParameter::CurveRadius => {
-                model.as_ref().map_err(|e| e.to_string()).and_then(|m| {
-                    let case = CurveCase {
-                        radius_m: x,
-                        ..cfg.curve_case()
-                    };
-                    m.solve(&case, warm.as_ref())
-                        .map(|r| (r, shape))
-                        .map_err(|e| e.to_string())
-                })
-            }
-            SweepParameter::PrimaryLongitudinalStiffness => {
-                if !(x.is_finite() && x >= 0.0) {
-                    Err(format!("{} = {x}: must not be negative", parameter.key()))
-                } else {
-                    cfg.curving_model()
-                        .map_err(|e| e.to_string())
-                        .and_then(|mut m| {
-                            m.bogie.primary_yaw_n_m_rad =
-                                2.0 * x * cfg.primary.half_lateral_spacing_m.powi(2);
-                            m.solve(&cfg.curve_case(), warm.as_ref())
-                                .map(|r| (r, shape))
-                                .map_err(|e| e.to_string())
-                        })
-                }
-            }
-            SweepParameter::EquivalentConicity => {
-                let mut s = sets.to_vec();
-                s.push(format!("{}={x:e}", parameter.key()));
-                crate::config::load(Some(text), &s)
-                    .map_err(|e| e.to_string())
-                    .and_then(|c| {
-                        let shape = c
-                            .two_arc()
-                            .ok()
-                            .map(|a| (a.tread_shape(), a.wheel_radius()));
-                        c.curving_model()
-                            .map_err(|e| e.to_string())
-                            .and_then(|m| {
-                                m.solve(&c.curve_case(), warm.as_ref())
-                                    .map_err(|e| e.to_string())
-                            })
-                            .map(|r| (r, shape))
-                    })
-            }
-        };
-        points.push(match outcome {
+        points.push(match point(&base, parameter, x, warm.as_ref()) {
             Ok((r, shape)) => {
                 warm = Some(r.state);
                 solved(x, &r, shape)
@@ -251,28 +238,28 @@ fn paper_betas() -> Vec<f64> {
 }
 
 /// All five curving figures on `base` (the paper's defaults unless changed).
-pub fn paper_figures(base: &Config) -> Result<Vec<CurvingFigure>, ConfigError> {
+pub fn paper_figures(base: &Config) -> Vec<CurvingFigure> {
     let betas = paper_betas();
     let radii = linspace(200.0, 3000.0, 29);
     let kx = logspace(1e5, 1e8, 31);
     let gammas = linspace(0.025, 0.4, 31);
-    let r500 = [("track.curve_radius_m", 500.0)];
-    let fig5 = sweep(base, &[], SweepParameter::CurveRadius, &radii, &betas)?;
+    let r500 = [(Param::TrackCurveRadiusM, 500.0)];
+    let fig5 = sweep(base, &[], SweepParameter::CurveRadius, &radii, &betas);
     let fig6 = sweep(
         base,
         &r500,
         SweepParameter::PrimaryLongitudinalStiffness,
         &kx,
         &betas,
-    )?;
+    );
     let fig7 = sweep(
         base,
         &r500,
         SweepParameter::EquivalentConicity,
         &gammas,
         &betas,
-    )?;
-    Ok(vec![
+    );
+    vec![
         CurvingFigure {
             figure: "5",
             title: "Wheelset transverse displacement y*11, y*12 versus curve radius Rc",
@@ -303,5 +290,5 @@ pub fn paper_figures(base: &Config) -> Result<Vec<CurvingFigure>, ConfigError> {
             parameter: SweepParameter::CurveRadius,
             series: fig5,
         },
-    ])
+    ]
 }

@@ -7,8 +7,10 @@
 //! out of the gravitational stiffness alone (docs/model.md §6).
 
 use crate::analysis::stability::CriticalSpeed;
-use crate::config::{Config, ConfigError, StabilityModel};
+use crate::config::{Config, Param};
 use crate::contact::TreadShape;
+use crate::model::{self, Model};
+use crate::vehicle::StabilityModel;
 use serde::Serialize;
 
 /// The paper's conicities (Table 1).
@@ -54,17 +56,13 @@ pub fn critical_speed_vs_inclination(
     loads_kg: &[f64],
     betas_rad: &[f64],
     speed_range_m_s: (f64, f64),
-) -> Result<Vec<StabilityCurve>, ConfigError> {
-    let text = toml::to_string(base).map_err(|e| ConfigError::Syntax {
-        message: e.to_string(),
-        location: crate::config::Location::Unknown,
-    })?;
+) -> Vec<StabilityCurve> {
     let mut out = Vec::new();
     for &gamma in conicities {
         for &w in loads_kg {
             let points = betas_rad
                 .iter()
-                .map(|&beta| point(&text, gamma, w, beta, speed_range_m_s))
+                .map(|&beta| point(base, gamma, w, beta, speed_range_m_s))
                 .collect();
             out.push(StabilityCurve {
                 equivalent_conicity: gamma,
@@ -73,14 +71,10 @@ pub fn critical_speed_vs_inclination(
             });
         }
     }
-    Ok(out)
+    out
 }
 
-fn point(text: &str, gamma: f64, w: f64, beta: f64, range: (f64, f64)) -> StabilityPoint {
-    let sets = [
-        format!("contact.equivalent_conicity={gamma:e}"),
-        format!("track.rail_inclination_rad={beta:e}"),
-    ];
+fn point(base: &Config, gamma: f64, w: f64, beta: f64, range: (f64, f64)) -> StabilityPoint {
     let failed = |e: String, shape: Option<(TreadShape, f64)>| StabilityPoint {
         beta_rad: beta,
         critical: None,
@@ -88,23 +82,32 @@ fn point(text: &str, gamma: f64, w: f64, beta: f64, range: (f64, f64)) -> Stabil
         wheel_transverse_radius_m: shape.and_then(|s| s.1.is_finite().then_some(s.1)),
         error: Some(e),
     };
-    let loaded = match crate::config::load(Some(text), &sets) {
+    let loaded = match base.with_all([
+        (Param::ContactEquivalentConicity, gamma),
+        (Param::TrackRailInclinationRad, beta),
+    ]) {
         Ok(c) => c,
         Err(e) => return failed(e.to_string(), None),
     };
-    let shape = loaded
-        .two_arc()
+    let shape = model::two_arc(&loaded)
         .ok()
         .map(|a| (a.tread_shape(), a.wheel_radius()));
+    let loaded = match Model::new(loaded) {
+        Ok(m) => m,
+        Err(e) => return failed(e.to_string(), shape),
+    };
+    // The loaded wheel's creep coefficients for every W (module documentation).
     let f = match loaded.centred_creep_coefficients() {
         Ok(f) => f,
         Err(e) => return failed(e.to_string(), shape),
     };
-    let mut cfg = loaded;
+    let mut cfg = loaded.config().clone();
     cfg.wheelset.load_kg = w;
-    match cfg
-        .stability_system_with(StabilityModel::FreeWheelset, &f)
+    let model = Model::with_geometry(cfg, loaded.geometry().clone());
+    match model
+        .centred_contact()
         .map_err(|e| e.to_string())
+        .map(|centre| model.stability_system_of(StabilityModel::FreeWheelset, &centre, &f))
         .and_then(|s| {
             s.critical_speed(range.0, range.1, 80)
                 .map_err(|e| e.to_string())

@@ -1,4 +1,10 @@
-//! Parameters of a bogie with two wheelsets and its share of the car body (paper §2.3).
+//! A bogie with two wheelsets and its share of the car body (paper §2.3): its parameters, and
+//! the model the steady-curving equilibrium takes.
+
+use super::{CreepModel, Effects};
+use crate::contact::flange::FlangeCriterion;
+use crate::contact::{ContactError, ContactGeometry};
+use std::sync::Arc;
 
 /// The bogie and its wheelsets, in the totals the equilibrium needs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,4 +31,52 @@ pub struct BogieParameters {
     pub secondary_yaw_n_m_rad: f64,
     /// `2·K̄y`, lateral stiffness of the bogie to the car body, N/m.
     pub secondary_lateral_n_m: f64,
+}
+
+/// A bogie with two wheelsets on its track, as the steady-curving equilibrium takes it: the
+/// bogie's parameters and how each wheelset meets the rails.
+pub struct BogieModel {
+    /// Bogie, wheelsets and body share.
+    pub bogie: BogieParameters,
+    /// Contact geometry of a wheelset (shared: a profile table is built once).
+    pub geometry: Arc<dyn ContactGeometry>,
+    /// Creep law and coefficients.
+    pub creep: CreepModel,
+    /// Physical effects.
+    pub effects: Effects,
+    /// When a wheelset is in flange contact.
+    pub flange: FlangeCriterion,
+    /// `s`, distance between the rail centres for cant, m (`2·e0`).
+    pub rail_centre_distance_m: f64,
+}
+
+impl std::fmt::Debug for BogieModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("BogieModel")
+            .field("bogie", &self.bogie)
+            .field("geometry", &self.geometry.name())
+            .field("creep", &self.creep)
+            .field("effects", &self.effects)
+            .field("flange", &self.flange)
+            .finish()
+    }
+}
+
+impl BogieModel {
+    /// Equivalent conicity of the geometry, `dΔr/dy / 2` at y = 0 (central differences at
+    /// ±1 µm).
+    pub fn equivalent_conicity(&self) -> Result<f64, ContactError> {
+        let h = 1e-6;
+        let p = self.geometry.evaluate(h, 0.0)?;
+        let m = self.geometry.evaluate(-h, 0.0)?;
+        Ok((p.delta_r_m() - m.delta_r_m()) / (4.0 * h))
+    }
+
+    /// Total yaw stiffness of the bogie frame: `2·ky·a² + 2·kψ + k̄ψ`, N·m/rad.
+    pub fn bogie_yaw_stiffness(&self) -> f64 {
+        let p = &self.bogie;
+        2.0 * p.primary_lateral_n_m * p.half_wheelbase_m * p.half_wheelbase_m
+            + 2.0 * p.primary_yaw_n_m_rad
+            + p.secondary_yaw_n_m_rad
+    }
 }

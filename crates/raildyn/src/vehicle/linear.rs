@@ -18,8 +18,10 @@
 //! with `s = 1` (gravitational stiffness on) or `c²` (off) on the spin force, and the
 //! f23, f33 terms dropped without spin creep.
 
+use super::Effects;
 use crate::contact::{ContactError, ContactGeometry};
 use crate::creep::CreepCoefficients;
+use crate::invalid::InvalidInput;
 
 /// The wheelset's centred contact as the linear model needs it, from any geometry.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -83,11 +85,11 @@ impl CentredContact {
     /// geometry it tends to [`CentredContact::from_geometry`] as A → 0, and equals it for the cone.
     pub fn harmonic(g: &dyn ContactGeometry, amplitude_m: f64) -> Result<Self, ContactError> {
         if !(amplitude_m.is_finite() && amplitude_m > 0.0) {
-            return Err(ContactError::InvalidParameter {
-                name: "contact.linearisation_amplitude_m",
-                value: amplitude_m,
-                rule: "must be a positive length",
-            });
+            return Err(ContactError::InvalidParameter(InvalidInput::new(
+                "contact.linearisation_amplitude_m",
+                amplitude_m,
+                "must be a positive length",
+            )));
         }
         let centre = Self::from_geometry_at_centre(g)?;
         let (mut gr, mut gpsi, mut gd, mut gz) = (0.0, 0.0, 0.0, 0.0);
@@ -133,17 +135,6 @@ impl CentredContact {
     }
 }
 
-/// Which effects enter the linear wheelset.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct LinearEffects {
-    /// Normal forces with their lateral components (gravitational stiffness, `1/c²` factors).
-    pub gravitational_stiffness: bool,
-    /// Spin creepage and the f23, f33 terms.
-    pub spin_creep: bool,
-    /// Gyroscopic coupling.
-    pub gyroscopic: bool,
-}
-
 /// Inertia and load of a wheelset.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelsetInertia {
@@ -177,7 +168,7 @@ pub fn wheelset_matrices(
     contact: &CentredContact,
     inertia: &WheelsetInertia,
     f: &CreepCoefficients,
-    fx: LinearEffects,
+    fx: Effects,
 ) -> WheelsetMatrices {
     let CentredContact {
         rolling_radius_m: r0,

@@ -1,12 +1,18 @@
-//! The vehicle: wheel–rail forces of a wheelset from its kinematic state, and the parameters of
-//! the bogie and car body.
+//! The vehicle: wheel–rail forces of a wheelset from its kinematic state, the bogie and car body,
+//! their linear systems, the effects switches and the track the analyses run on.
 
 pub mod bogie;
+pub mod effects;
 pub mod linear;
+pub mod systems;
+pub mod track;
 pub mod wheelset;
 
-pub use bogie::BogieParameters;
+pub use bogie::{BogieModel, BogieParameters};
+pub use effects::Effects;
+pub use systems::{StabilityModel, VehicleParameters};
+pub use track::{CurveCase, GRAVITY_M_S2};
 pub use wheelset::{
-    CoefficientSource, ContactCache, ContactEffects, CreepModel, Motion, WheelResult,
-    WheelsetCreepError, WheelsetError, WheelsetForces, WheelsetState, wheelset_forces,
+    CoefficientSource, ContactCache, CreepModel, Motion, WheelResult, WheelsetCreepError,
+    WheelsetError, WheelsetForces, WheelsetState, wheelset_forces,
 };

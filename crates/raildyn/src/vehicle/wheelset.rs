@@ -15,6 +15,7 @@
 //! With the yawed wheel's contact point behind the axle (`X_j` of the geometry) the slip is
 //! tangential, and `η_j = −α/cos δ_j` to first order.
 
+use super::Effects;
 use crate::contact::{ContactCurvatures, WheelContact, WheelsetContact};
 use crate::creep::kalker::shear_modulus;
 use crate::creep::{
@@ -41,15 +42,6 @@ pub enum CoefficientSource {
         /// Poisson's ratio (for the ellipse).
         poisson_ratio: f64,
     },
-}
-
-/// Which effects of the contact enter the forces.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ContactEffects {
-    /// Lateral components of the normal forces (off: normals taken vertical).
-    pub gravitational_stiffness: bool,
-    /// Spin creepage (off: φ = 0).
-    pub spin_creep: bool,
 }
 
 /// A creep law with its coefficients and friction.
@@ -262,7 +254,7 @@ pub fn wheelset_forces(
     motion: &Motion,
     rolling_radius_m: f64,
     creep: &CreepModel,
-    effects: ContactEffects,
+    effects: Effects,
     caches: &mut [Option<ContactCache>; 2],
 ) -> Result<WheelsetForces, WheelsetError> {
     let v = motion.speed_m_s;

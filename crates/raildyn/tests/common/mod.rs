@@ -30,3 +30,16 @@ pub fn shared_data(dir: &str, name: &str) -> Option<String> {
         }
     }
 }
+
+/// The bogie of a (validated) config, for steady curving.
+pub fn bogie(c: &raildyn::config::Config) -> raildyn::vehicle::BogieModel {
+    raildyn::model::Model::new(c.clone())
+        .unwrap()
+        .bogie()
+        .unwrap()
+}
+
+/// The assembled model of a (validated) config.
+pub fn model(c: &raildyn::config::Config) -> raildyn::model::Model {
+    raildyn::model::Model::new(c.clone()).unwrap()
+}

@@ -1,13 +1,18 @@
 //! Parameter grids for sweeps: `key=start:stop:step` or `key=v1,v2,…`, expanded as a full grid
-//! (the last parameter varies fastest), each case as `--set`-style overrides.
+//! (the last parameter varies fastest). Each value is typed once, when the grid is parsed
+//! ([`Assignment`]): a case is a list of typed changes of the base config, no text.
 
-/// One swept key with its values as TOML text.
+use crate::config::{Assignment, ConfigError};
+
+/// One swept key with its values, as written and typed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parameter {
-    /// Dotted config key.
+    /// Dotted config key as written (`track.gauge_mm` for a key given in mm).
     pub key: String,
-    /// Values, each as it goes after `key=`.
+    /// Values, each as written after `key=`.
     pub values: Vec<String>,
+    /// The values typed: one change of the config each.
+    pub assignments: Vec<Assignment>,
 }
 
 /// A grid of parameters.
@@ -30,7 +35,8 @@ pub struct ParameterError {
     pub reason: String,
 }
 
-/// Parses `key=start:stop:step` (inclusive of stop within rounding) or `key=v1,v2,…`.
+/// Parses `key=start:stop:step` (inclusive of stop within rounding) or `key=v1,v2,…`, and types
+/// every value for the key (a value of the wrong type, or an unknown key, is refused here).
 pub fn parse_parameter(spec: &str) -> Result<Parameter, ParameterError> {
     let bad = |reason: &str| ParameterError {
         spec: spec.to_string(),
@@ -45,6 +51,26 @@ pub fn parse_parameter(spec: &str) -> Result<Parameter, ParameterError> {
             "the key must be section.key, e.g. track.curve_radius_m",
         ));
     }
+    let values = parse_values(spec, rhs)?;
+    let assignments = values
+        .iter()
+        .map(|v| Assignment::parse(&format!("{key}={v}")))
+        .collect::<Result<Vec<_>, ConfigError>>()
+        .map_err(|e| bad(&e.to_string()))?;
+    Ok(Parameter {
+        key: key.to_string(),
+        values,
+        assignments,
+    })
+}
+
+/// The values of `start:stop:step` (stop included within rounding, each `start + i·step` to 12
+/// significant digits) or `v1,v2,…`, as text; `spec` names the whole argument in errors.
+pub fn parse_values(spec: &str, rhs: &str) -> Result<Vec<String>, ParameterError> {
+    let bad = |reason: &str| ParameterError {
+        spec: spec.to_string(),
+        reason: reason.to_string(),
+    };
     let rhs = rhs.trim();
     let parts: Vec<&str> = rhs.split(':').collect();
     let values = if parts.len() == 3 {
@@ -84,10 +110,7 @@ pub fn parse_parameter(spec: &str) -> Result<Parameter, ParameterError> {
     } else {
         return Err(bad("a range is start:stop:step"));
     };
-    Ok(Parameter {
-        key: key.to_string(),
-        values,
-    })
+    Ok(values)
 }
 
 impl Grid {
@@ -114,7 +137,18 @@ impl Grid {
         out
     }
 
-    /// Case `i` as `key=value` overrides.
+    /// The index of each parameter's value in case `i` (last parameter fastest).
+    pub fn indexes(&self, mut i: u64) -> Vec<usize> {
+        let mut out = vec![0; self.parameters.len()];
+        for (k, p) in self.parameters.iter().enumerate().rev() {
+            let n = p.values.len() as u64;
+            out[k] = (i % n) as usize;
+            i /= n;
+        }
+        out
+    }
+
+    /// Case `i` as `key=value` text, as it would be given to `--set`.
     pub fn overrides(&self, i: u64) -> Vec<String> {
         self.case(i)
             .iter()
@@ -149,6 +183,14 @@ mod tests {
         assert_eq!(
             parse_parameter("radius=1,2").unwrap_err().to_string(),
             "--param radius=1,2: the key must be section.key, e.g. track.curve_radius_m"
+        );
+        // Values are typed when the grid is parsed.
+        assert_eq!(
+            parse_parameter("track.curve_radius_m=0,500,abc")
+                .unwrap_err()
+                .to_string(),
+            "--param track.curve_radius_m=0,500,abc: track.curve_radius_m: invalid type: \
+             string \"abc\", expected f64"
         );
     }
 }

@@ -1,0 +1,119 @@
+//! The report as one self-contained HTML page (figures inlined as SVG).
+
+use super::{critical, esc, jumps, profile_cells, raildyn_column, strip_xml_header};
+use raildyn::study::report::PaperStudy;
+use std::fmt::Write as _;
+
+const HEAD: &str = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>raildyn report</title>\n<style>body{font-family:sans-serif;max-width:960px;margin:auto;padding:1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 6px;font-size:13px}.holds{color:#1a7f37}.contradicted{color:#c62828}pre{background:#f6f6f6;padding:8px;font-size:12px}</style>\n</head>\n<body>\n<h1>raildyn: the paper's study recomputed</h1>\n";
+
+fn verdicts(s: &mut String, study: &PaperStudy) {
+    s.push_str("<h2>The paper's claims</h2>\n<table>\n<tr><th>Figure</th><th>Claim</th><th>Verdict</th><th>raildyn</th></tr>\n");
+    for v in &study.verdicts {
+        let class = if v.holds() { "holds" } else { "contradicted" };
+        let _ = writeln!(
+            s,
+            "<tr><td>{}</td><td>{}</td><td class=\"{class}\">{}</td><td>{}</td></tr>",
+            v.figure,
+            esc(v.claim),
+            v.verdict,
+            esc(&v.detail)
+        );
+    }
+}
+
+fn contact(s: &mut String, study: &PaperStudy) {
+    s.push_str("</table>\n<h2>Contact geometry per rail inclination</h2>\n<p>R from eq. (4) at γe of the model; R &lt; 0 is a convex tread. Data: <a href=\"contact.csv\">contact.csv</a>.</p>\n<table>\n<tr><th>β [°]</th><th>β [rad]</th><th>δ'0 [rad]</th><th>R [m]</th><th>Γ [rad/m]</th><th>γe</th><th>tread</th><th>note</th></tr>\n");
+    for r in &study.contact {
+        let k = &r.constants;
+        let _ = writeln!(
+            s,
+            "<tr><td>{:.2}</td><td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:.3}</td><td>{}</td><td>{}</td></tr>",
+            r.beta_deg,
+            r.beta_rad,
+            k.effective_contact_angle_rad,
+            k.wheel_transverse_radius_m,
+            k.roll_coefficient,
+            k.equivalent_conicity,
+            r.tread,
+            esc(&r.note)
+        );
+    }
+    s.push_str("</table>\n");
+}
+
+fn table1(s: &mut String, study: &PaperStudy) {
+    let column = raildyn_column(study);
+    let _ = write!(
+        s,
+        "<h2>Table 1</h2>\n<p>Data: <a href=\"table1.csv\">table1.csv</a>. Creep coefficients of the loaded wheel in both columns (docs/model.md §6.4).</p>\n<table>\n<tr><th>γe</th><th>β [rad]</th><th>paper W = 17 000 kg</th><th>{}</th><th>paper W = 0</th><th>raildyn</th></tr>\n",
+        esc(&column)
+    );
+    for t in &study.table1 {
+        let _ = writeln!(
+            s,
+            "<tr><td>{}</td><td>{}</td><td>{} m/s</td><td>{}</td><td>{} m/s</td><td>{}</td></tr>",
+            t.equivalent_conicity,
+            t.beta_rad,
+            t.paper_vc_m_s.0,
+            esc(&t.loaded.to_string()),
+            t.paper_vc_m_s.1,
+            esc(&t.unloaded.to_string())
+        );
+    }
+}
+
+fn profiles(s: &mut String, study: &PaperStudy) {
+    s.push_str("</table>\n<h2>Measured profiles</h2>\n");
+    s.push_str("<p>S1002 on 60E1. Without roll (EN 15302): Δr by 0.1 mm, tan γe by Annex B integration. With roll: the contact table's harmonic linearisation at 3 mm and the bogie's critical speed on it (<code>raildyn stability --model bogie</code>).</p>\n<table><tr><th>rail inclination</th><th>tan γe at 3 mm</th><th>flange contact from y</th><th>γe harmonic 3 mm, with roll</th><th>bogie critical speed</th></tr>\n");
+    for r in &study.profiles.rows {
+        let c = profile_cells(r);
+        let _ = writeln!(
+            s,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            esc(&c[0]),
+            esc(&c[1]),
+            esc(&c[2]),
+            esc(&c[3]),
+            esc(&c[4])
+        );
+    }
+    s.push_str("</table>\n");
+    let _ = writeln!(
+        s,
+        "<p>At 1:40 with roll the contact point jumps at: {}. The figure <code>profiles</code> shows the contact angle of both wheels; the flange contact is the jump to δ ≈ 1 rad. Curving on these profiles stops where a wheelset reaches a jump (two-point contact, not modelled): at 1:40 already at Rc ≈ 26 km. Not cross-checked against CONTACT's benchmark outputs (docs/VALIDATION.md).</p>",
+        esc(&jumps(study))
+    );
+}
+
+/// The page; `svgs` the figures' SVG in the order of `study.figures`, `params` the config as
+/// TOML.
+pub fn page(study: &PaperStudy, svgs: &[String], params: &str) -> String {
+    let mut s = String::from(HEAD);
+    let _ = writeln!(
+        s,
+        "<p>Curving on inclined rails (the paper's §2.3, Figures 5–9) and the free wheelset's stability (§3, Figures 10–11, Table 1), recomputed from the parameters below. Free wheelset at {}: critical speed {}.</p>",
+        if study.on_defaults {
+            "the defaults"
+        } else {
+            "these parameters"
+        },
+        critical(study)
+    );
+    verdicts(&mut s, study);
+    contact(&mut s, study);
+    for (f, svg) in study.figures.iter().zip(svgs) {
+        let _ = writeln!(
+            s,
+            "<h2>{}</h2>\n{}<p>Data: <a href=\"{id}.csv\">{id}.csv</a>, figure: <a href=\"{id}.svg\">{id}.svg</a>, <a href=\"{id}.png\">{id}.png</a>.</p>",
+            esc(&f.title),
+            strip_xml_header(svg),
+            id = f.id
+        );
+    }
+    table1(&mut s, study);
+    profiles(&mut s, study);
+    s.push_str("<h2>Assumptions</h2>\n<ul>\n<li>Parameters the paper does not give are assumed (inertias, half wheelbase, bogie distance, spring spacing, heights, dampers, E, ν, μ, the curving speed of 20 m/s); each has its reason in docs/model.md §9.</li>\n<li>Where the paper's printed equations are wrong or undefined the derivation is used: (A.26), (A.43), (A.45)–(A.49), eq. (17)–(24) (docs/model.md §10).</li>\n<li>At fixed γe, R follows from eq. (4) at each β and turns convex past the straight-cone pole.</li>\n</ul>\n<h2>Parameters</h2>\n<pre>");
+    s.push_str(&esc(params));
+    s.push_str("</pre>\n</body>\n</html>\n");
+    s
+}

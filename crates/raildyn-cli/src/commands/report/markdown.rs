@@ -1,0 +1,74 @@
+//! The report as Markdown (figures linked as PNG).
+
+use super::{jumps, profile_cells, raildyn_column};
+use raildyn::study::report::PaperStudy;
+use std::fmt::Write as _;
+
+fn profiles(s: &mut String, study: &PaperStudy) {
+    s.push_str("\n## Measured profiles\n\nS1002 on 60E1. Without roll (EN 15302): Δr by 0.1 mm, tan γe by Annex B integration. With roll: the contact table's harmonic linearisation at 3 mm and the bogie's critical speed on it.\n\n| rail inclination | tan γe at 3 mm | flange contact from y | γe harmonic 3 mm, with roll | bogie critical speed |\n|---|---|---|---|---|\n");
+    for r in &study.profiles.rows {
+        let _ = writeln!(s, "| {} |", profile_cells(r).join(" | "));
+    }
+    let _ = writeln!(
+        s,
+        "\nAt 1:40 with roll the contact point jumps at: {}. Curving on these profiles stops where a wheelset reaches a jump (two-point contact, not modelled).",
+        jumps(study)
+    );
+}
+
+/// The page.
+pub fn page(study: &PaperStudy) -> String {
+    let mut s = String::from(
+        "# raildyn: the paper's study recomputed\n\n## The paper's claims\n\n| Figure | Claim | Verdict | raildyn |\n|---|---|---|---|\n",
+    );
+    for v in &study.verdicts {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} |",
+            v.figure, v.claim, v.verdict, v.detail
+        );
+    }
+    s.push_str("\n## Contact geometry per rail inclination\n\n| β [°] | β [rad] | δ'0 [rad] | R [m] | Γ [rad/m] | γe | tread | note |\n|---|---|---|---|---|---|---|---|\n");
+    for r in &study.contact {
+        let k = &r.constants;
+        let _ = writeln!(
+            s,
+            "| {:.2} | {:.4} | {:.4} | {:.4} | {:.4} | {:.3} | {} | {} |",
+            r.beta_deg,
+            r.beta_rad,
+            k.effective_contact_angle_rad,
+            k.wheel_transverse_radius_m,
+            k.roll_coefficient,
+            k.equivalent_conicity,
+            r.tread,
+            r.note
+        );
+    }
+    for f in &study.figures {
+        let _ = writeln!(
+            s,
+            "\n## {}\n\n![{id}]({id}.png)\n\nData: [{id}.csv]({id}.csv), vector: [{id}.svg]({id}.svg)",
+            f.title,
+            id = f.id
+        );
+    }
+    profiles(&mut s, study);
+    let _ = write!(
+        s,
+        "\n## Table 1\n\n| γe | β [rad] | paper W = 17 000 kg | {} | paper W = 0 | raildyn |\n|---|---|---|---|---|---|\n",
+        raildyn_column(study)
+    );
+    for t in &study.table1 {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} m/s | {} | {} m/s | {} |",
+            t.equivalent_conicity,
+            t.beta_rad,
+            t.paper_vc_m_s.0,
+            t.loaded,
+            t.paper_vc_m_s.1,
+            t.unloaded
+        );
+    }
+    s
+}

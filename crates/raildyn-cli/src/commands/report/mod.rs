@@ -1,0 +1,232 @@
+//! `raildyn report`: the paper's whole study (`raildyn::study::report::paper_study`) rendered as
+//! a self-contained HTML page, Markdown, SVG and PNG figures and CSV data, with a summary on
+//! standard output.
+
+mod html;
+mod markdown;
+
+use super::load_config;
+use crate::UsageError;
+use crate::plot::{png, svg};
+use raildyn::study::figure::Figure;
+use raildyn::study::report::{PaperStudy, StudyError, grouped, paper_study};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Options of `raildyn report`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Folder for index.html, report.md, the figures (SVG) and their data (CSV); created if
+    /// missing, files replaced atomically.
+    #[arg(long, default_value = "report", value_name = "DIR")]
+    out: PathBuf,
+}
+
+/// The paper's loaded wheelset, kg (Table 1's W): labels say when the study ran at another load.
+const PAPER_LOAD_KG: f64 = 17_000.0;
+
+fn write_file(dir: &Path, name: &str, text: &str) -> anyhow::Result<()> {
+    crate::output::emit(text, Some(&dir.join(name)))
+}
+
+/// A figure's data as CSV: one row per point, the series' label first.
+fn long_csv(f: &Figure) -> String {
+    let mut s = format!("series,{}\n", f.columns);
+    for ser in &f.series {
+        for (x, y) in &ser.points {
+            let _ = writeln!(s, "{},{x:e},{y:e}", ser.label);
+        }
+    }
+    s
+}
+
+/// The SVG element without an XML declaration, for inlining in HTML.
+fn strip_xml_header(svg: &str) -> &str {
+    svg.find("<svg").map_or(svg, |i| &svg[i..])
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// The header of Table 1's raildyn column at the study's load.
+fn raildyn_column(study: &PaperStudy) -> String {
+    let w = study.config.wheelset.load_kg;
+    if w == PAPER_LOAD_KG {
+        "raildyn".into()
+    } else {
+        format!("raildyn (W = {} kg)", grouped(w))
+    }
+}
+
+/// `W = …, β = …, γe = …` of the configuration the study ran on.
+fn free_wheelset_label(study: &PaperStudy) -> String {
+    let c = &study.config;
+    let beta = c.track.rail_inclination_rad.rad();
+    let beta = if beta == 0.0 {
+        "0".to_string()
+    } else {
+        format!("{beta:.5} rad")
+    };
+    let gamma = match c.contact.equivalent_conicity {
+        Some(g) if c.contact.model != raildyn::config::ContactModel::Profiles => format!("{g}"),
+        _ => format!("{:.4}", study.equivalent_conicity),
+    };
+    format!(
+        "W = {} kg, β = {beta}, γe = {gamma}",
+        grouped(c.wheelset.load_kg)
+    )
+}
+
+fn critical(study: &PaperStudy) -> String {
+    study
+        .free_wheelset
+        .critical_speed_m_s
+        .map_or("none".into(), |v| format!("{v:.2} m/s"))
+}
+
+/// Writes every figure as SVG, PNG and CSV; returns the SVGs for inlining.
+fn write_figures(dir: &Path, figures: &[Figure]) -> anyhow::Result<Vec<String>> {
+    let mut svgs = Vec::with_capacity(figures.len());
+    for f in figures {
+        let text = svg(f).map_err(|e| anyhow::anyhow!("figure {}: {e}", f.id))?;
+        write_file(dir, &format!("{}.svg", f.id), &text)?;
+        write_file(dir, &format!("{}.csv", f.id), &long_csv(f))?;
+        let name = format!("{}.png", f.id);
+        let tmp = dir.join(format!(".{name}.{}.tmp.png", std::process::id()));
+        png(f, &tmp)
+            .and_then(|()| std::fs::rename(&tmp, dir.join(&name)).map_err(|e| e.to_string()))
+            .map_err(|e| {
+                let _ = std::fs::remove_file(&tmp);
+                UsageError(format!("{}: cannot write: {e}", dir.join(&name).display()))
+            })?;
+        svgs.push(text);
+    }
+    Ok(svgs)
+}
+
+/// contact.csv and table1.csv.
+fn write_tables(dir: &Path, study: &PaperStudy) -> anyhow::Result<()> {
+    let mut rows = String::from(
+        "beta_deg,beta_rad,effective_contact_angle_rad,wheel_transverse_radius_m,roll_coefficient,equivalent_conicity,tread_shape,note\n",
+    );
+    for r in &study.contact {
+        let k = &r.constants;
+        let _ = writeln!(
+            rows,
+            "{},{},{},{},{},{},{},{}",
+            r.beta_deg,
+            r.beta_rad,
+            k.effective_contact_angle_rad,
+            k.wheel_transverse_radius_m,
+            k.roll_coefficient,
+            k.equivalent_conicity,
+            r.tread,
+            r.note
+        );
+    }
+    write_file(dir, "contact.csv", &rows)?;
+    let mut t1 = String::from(
+        "equivalent_conicity,beta_rad,paper_vc_loaded_m_s,paper_vc_unloaded_m_s,raildyn_loaded,raildyn_unloaded\n",
+    );
+    for t in &study.table1 {
+        let _ = writeln!(
+            t1,
+            "{},{},{},{},{},{}",
+            t.equivalent_conicity,
+            t.beta_rad,
+            t.paper_vc_m_s.0,
+            t.paper_vc_m_s.1,
+            t.loaded,
+            t.unloaded
+        );
+    }
+    write_file(dir, "table1.csv", &t1)
+}
+
+fn study_error(e: StudyError) -> anyhow::Error {
+    match e {
+        StudyError::Profiles(_) => anyhow::Error::new(e),
+        other => UsageError(other.to_string()).into(),
+    }
+}
+
+/// Runs the command.
+pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Result<()> {
+    let start = Instant::now();
+    let cfg = load_config(config, sets)?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| UsageError(format!("{}: cannot create: {e}", args.out.display())))?;
+    let study = paper_study(&cfg).map_err(study_error)?;
+    let dir = &args.out;
+    let svgs = write_figures(dir, &study.figures)?;
+    write_tables(dir, &study)?;
+    let params = toml::to_string(&cfg)?;
+    let elapsed = start.elapsed().as_secs_f64();
+    write_file(dir, "index.html", &html::page(&study, &svgs, &params))?;
+    write_file(dir, "report.md", &markdown::page(&study))?;
+
+    // Summary.
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "raildyn report: the paper's study on {} ({} figures, Table 1)",
+        if study.on_defaults {
+            "its defaults"
+        } else {
+            "the given configuration"
+        },
+        study.figures.len()
+    );
+    for v in &study.verdicts {
+        let _ = writeln!(out, "  Fig. {:<7} {:<20} {}", v.figure, v.verdict, v.claim);
+    }
+    let _ = writeln!(
+        out,
+        "  free wheelset ({}): Vc = {}",
+        free_wheelset_label(&study),
+        critical(&study)
+    );
+    let _ = writeln!(
+        out,
+        "written to {}/index.html (and report.md, *.svg, *.png, *.csv) in {:.2} s",
+        dir.display(),
+        elapsed
+    );
+    print!("{out}");
+    Ok(())
+}
+
+/// The cells of a profile-section row.
+fn profile_cells(r: &raildyn::study::paper_profiles::ProfileRow) -> [String; 5] {
+    [
+        r.inclination.to_string(),
+        r.conicity_3mm.map_or("–".into(), |g| format!("{g:.4}")),
+        r.flange_from_m
+            .map_or("beyond 8 mm".into(), |f| format!("{:.1} mm", f * 1e3)),
+        format!("{:.4}", r.harmonic_conicity),
+        r.bogie_critical_speed_m_s
+            .map_or("above 300 m/s".into(), |v| format!("{v:.1} m/s")),
+    ]
+}
+
+/// The 1:40 contact jumps, as a list.
+fn jumps(study: &PaperStudy) -> String {
+    study
+        .profiles
+        .jumps
+        .iter()
+        .map(|j| {
+            format!(
+                "y {:.3} mm ({:.1} → {:.1} mm)",
+                j.y_m * 1e3,
+                j.position_from_m * 1e3,
+                j.position_to_m * 1e3
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
+}

@@ -1,0 +1,303 @@
+//! The equations of the kineto-static equilibrium (paper §2.3, eq. 10–13; docs/model.md §5): the
+//! unknowns with their names, the residual, and its Jacobian.
+//!
+//! Unknowns ([`Unknowns`]): bogie lateral `Y_b` and yaw `α_b` (relative to the local track at the
+//! bogie centre); per wheelset i (leading at `x = +a`, trailing at `x = −a`) the lateral `y_i` and
+//! yaw `α_i` relative to the local track, the spin perturbation `ω_i` and the two normal forces
+//! (scaled by half the axle load). Equations: lateral and yaw equilibrium of the bogie (primary
+//! springs, its and the body's centrifugal load, the secondary yaw spring to the body chord), and
+//! per wheelset lateral, yaw, spin (about the axle), vertical and roll equilibrium, each scaled
+//! (forces over the axle load, moments over axle load × e0).
+
+use super::CurvingError;
+use crate::numerics::newton::NewtonSystem;
+use crate::vehicle::{
+    BogieModel, ContactCache, Motion, WheelsetForces, WheelsetState, wheelset_forces,
+};
+
+/// Number of unknowns (and equations).
+pub(super) const N_UNKNOWNS: usize = 12;
+
+/// Where each unknown sits in the state vector.
+pub(super) mod index {
+    /// Bogie lateral `Y_b`, m.
+    pub const BOGIE_LATERAL: usize = 0;
+    /// Bogie yaw `α_b`, rad.
+    pub const BOGIE_YAW: usize = 1;
+    /// Unknowns per wheelset.
+    pub const PER_WHEELSET: usize = 5;
+    /// Within a wheelset's unknowns: lateral `y_i`, m.
+    pub const LATERAL: usize = 0;
+    /// Yaw `α_i`, rad.
+    pub const YAW: usize = 1;
+    /// Spin perturbation `ω_i`.
+    pub const SPIN: usize = 2;
+    /// Left normal force over half the axle load.
+    pub const NORMAL_LEFT: usize = 3;
+    /// Right normal force over half the axle load.
+    pub const NORMAL_RIGHT: usize = 4;
+
+    /// The first unknown of wheelset `i` (0 leading, 1 trailing).
+    pub const fn wheelset(i: usize) -> usize {
+        2 + PER_WHEELSET * i
+    }
+}
+
+/// The unknowns by name.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Unknowns {
+    /// `Y_b`, m.
+    pub bogie_lateral_m: f64,
+    /// `α_b`, rad.
+    pub bogie_yaw_rad: f64,
+    /// Leading, trailing: `[y, α, ω, N1/(W/2), N2/(W/2)]` (indexes in [`index`]).
+    pub wheelsets: [[f64; index::PER_WHEELSET]; 2],
+}
+
+impl Unknowns {
+    /// From the state vector.
+    pub fn from_vector(u: &[f64; N_UNKNOWNS]) -> Self {
+        let own = |i: usize| {
+            let s = index::wheelset(i);
+            [u[s], u[s + 1], u[s + 2], u[s + 3], u[s + 4]]
+        };
+        Self {
+            bogie_lateral_m: u[index::BOGIE_LATERAL],
+            bogie_yaw_rad: u[index::BOGIE_YAW],
+            wheelsets: [own(0), own(1)],
+        }
+    }
+
+    /// The start of a cold solve: the bogie centred and unyawed, both wheelsets at lateral `y`
+    /// with the static normal forces `n` (scaled).
+    pub fn start(y: f64, n: f64) -> [f64; N_UNKNOWNS] {
+        let mut u = [0.0; N_UNKNOWNS];
+        for i in 0..2 {
+            let s = index::wheelset(i);
+            u[s + index::LATERAL] = y;
+            u[s + index::NORMAL_LEFT] = n;
+            u[s + index::NORMAL_RIGHT] = n;
+        }
+        u
+    }
+}
+
+/// Residual scales: forces over the axle load, moments over axle load × e0, normal forces over
+/// half the axle load.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Scales {
+    pub force: f64,
+    pub moment: f64,
+    pub normal: f64,
+}
+
+impl Scales {
+    pub fn of(model: &BogieModel) -> Self {
+        let w = model.bogie.axle_load_n.max(1e3);
+        Self {
+            force: w,
+            moment: w * model.rail_centre_distance_m * 0.5,
+            normal: (0.5 * model.bogie.axle_load_n).max(1.0),
+        }
+    }
+}
+
+/// One wheelset evaluated for its own unknowns and the bogie's position.
+#[derive(Debug, Clone)]
+pub(super) struct WheelsetEval {
+    /// Scaled lateral, yaw, spin, vertical and roll residuals.
+    pub residual: [f64; index::PER_WHEELSET],
+    /// The contact mechanics of both wheels, for the Jacobian's perturbations.
+    pub caches: [Option<ContactCache>; 2],
+    /// The wheel–rail forces.
+    pub forces: WheelsetForces,
+    /// Lateral force of the primary suspension on the wheelset, N.
+    pub primary_lateral_n: f64,
+    /// Yaw moment of the primary suspension on the wheelset, N·m.
+    pub primary_yaw_n_m: f64,
+}
+
+/// The equilibrium of one curve: a [`NewtonSystem`] over the twelve unknowns.
+pub(super) struct Equations<'a> {
+    pub model: &'a BogieModel,
+    pub motion: Motion,
+    /// Lateral centrifugal load (track frame, +y left) on a wheelset, N.
+    pub wheelset_centrifugal_n: f64,
+    /// The same on the bogie with its share of the body, N.
+    pub bogie_centrifugal_n: f64,
+    pub scales: Scales,
+}
+
+impl Equations<'_> {
+    /// Wheelset `i` (0 leading, 1 trailing) with own unknowns `w` (`[y, α, ω, n1, n2]`), the
+    /// bogie at `(Y_b, α_b)`.
+    pub fn wheelset(
+        &self,
+        i: usize,
+        w: [f64; index::PER_WHEELSET],
+        bogie: [f64; 2],
+        mut caches: [Option<ContactCache>; 2],
+    ) -> Result<WheelsetEval, CurvingError> {
+        let p = &self.model.bogie;
+        let sc = &self.scales;
+        let x = if i == 0 {
+            p.half_wheelbase_m
+        } else {
+            -p.half_wheelbase_m
+        };
+        let kc = self.motion.curvature_per_m;
+        let (y, yaw) = (w[index::LATERAL], w[index::YAW]);
+        let contact =
+            self.model
+                .geometry
+                .evaluate(y, yaw)
+                .map_err(|source| CurvingError::Geometry {
+                    wheelset: i + 1,
+                    source,
+                })?;
+        let state = WheelsetState {
+            y_m: y,
+            yaw_rad: yaw,
+            spin_perturbation: w[index::SPIN],
+            normal_n: [
+                w[index::NORMAL_LEFT] * sc.normal,
+                w[index::NORMAL_RIGHT] * sc.normal,
+            ],
+        };
+        let forces = wheelset_forces(
+            &contact,
+            &state,
+            &self.motion,
+            p.rolling_radius_m,
+            &self.model.creep,
+            self.model.effects,
+            &mut caches,
+        )
+        .map_err(|source| CurvingError::Contact {
+            wheelset: i + 1,
+            source,
+        })?;
+        // Primary springs: the wheelset against its seat on the frame (eq. 11), the seat's
+        // offset from the chord `x²/(2Rc)` and its yaw `x/Rc` relative to the local track.
+        let dy = y + 0.5 * x * x * kc - bogie[0] - bogie[1] * x;
+        let da = yaw + x * kc - bogie[1];
+        let primary_lateral_n = -p.primary_lateral_n_m * dy;
+        let primary_yaw_n_m = -p.primary_yaw_n_m_rad * da;
+        let residual = [
+            (forces.force_n[1] + primary_lateral_n + self.wheelset_centrifugal_n) / sc.force,
+            (forces.moment_n_m[2] + primary_yaw_n_m) / sc.moment,
+            forces.axle_moment_n_m / sc.moment,
+            (forces.force_n[2] - p.axle_load_n) / sc.force,
+            forces.moment_n_m[0] / sc.moment,
+        ];
+        Ok(WheelsetEval {
+            residual,
+            caches,
+            forces,
+            primary_lateral_n,
+            primary_yaw_n_m,
+        })
+    }
+}
+
+impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
+    type Eval = [WheelsetEval; 2];
+    type Error = CurvingError;
+
+    fn residual(
+        &self,
+        u: &[f64; N_UNKNOWNS],
+    ) -> Result<([f64; N_UNKNOWNS], [WheelsetEval; 2]), CurvingError> {
+        use index::*;
+        let p = &self.model.bogie;
+        let sc = &self.scales;
+        let x = Unknowns::from_vector(u);
+        let bogie = [x.bogie_lateral_m, x.bogie_yaw_rad];
+        let w0 = self.wheelset(0, x.wheelsets[0], bogie, [None, None])?;
+        let w1 = self.wheelset(1, x.wheelsets[1], bogie, [None, None])?;
+        let a = p.half_wheelbase_m;
+        let kc = self.motion.curvature_per_m;
+        let lat = -(w0.primary_lateral_n + w1.primary_lateral_n) + self.bogie_centrifugal_n;
+        let yaw = -(w0.primary_lateral_n * a - w1.primary_lateral_n * a)
+            - (w0.primary_yaw_n_m + w1.primary_yaw_n_m)
+            - p.secondary_yaw_n_m_rad * (x.bogie_yaw_rad + p.half_bogie_distance_m * kc);
+        let (y1, y2) = (x.wheelsets[0][LATERAL], x.wheelsets[1][LATERAL]);
+        let mut r = [0.0; N_UNKNOWNS];
+        // A bogie with no primary restraint floats: place it on the wheelsets as eq. (10)–(11)
+        // do (mean lateral, chord yaw).
+        r[BOGIE_LATERAL] = if p.primary_lateral_n_m > 0.0 {
+            lat / sc.force
+        } else {
+            (x.bogie_lateral_m - 0.5 * (y1 + y2)) / 1e-3
+        };
+        r[BOGIE_YAW] = if self.model.bogie_yaw_stiffness() > 0.0 {
+            yaw / sc.moment
+        } else {
+            (x.bogie_yaw_rad - (y1 - y2) / (2.0 * a)) / 1e-3
+        };
+        r[wheelset(0)..wheelset(1)].copy_from_slice(&w0.residual);
+        r[wheelset(1)..N_UNKNOWNS].copy_from_slice(&w1.residual);
+        Ok((r, [w0, w1]))
+    }
+
+    /// Each wheelset's own block by forward differences (reusing its contact mechanics where the
+    /// perturbation leaves curvatures and load alone); the spring couplings analytic.
+    fn jacobian(
+        &self,
+        u: &[f64; N_UNKNOWNS],
+        base: &[WheelsetEval; 2],
+    ) -> Result<[[f64; N_UNKNOWNS]; N_UNKNOWNS], CurvingError> {
+        use index::*;
+        let p = &self.model.bogie;
+        let sc = &self.scales;
+        let a = p.half_wheelbase_m;
+        let (ky, kpsi) = (p.primary_lateral_n_m, p.primary_yaw_n_m_rad);
+        let x = Unknowns::from_vector(u);
+        let bogie = [x.bogie_lateral_m, x.bogie_yaw_rad];
+        let mut j = [[0.0; N_UNKNOWNS]; N_UNKNOWNS];
+        for (i, ev) in base.iter().enumerate() {
+            let xi = if i == 0 { a } else { -a };
+            let row0 = wheelset(i);
+            let own0 = x.wheelsets[i];
+            for k in 0..PER_WHEELSET {
+                let typical = if k >= NORMAL_LEFT { 1.0 } else { 1e-3 };
+                let h = 1e-7 * own0[k].abs().max(typical);
+                let mut v = own0;
+                v[k] += h;
+                let e = self.wheelset(i, v, bogie, ev.caches)?;
+                for r in 0..PER_WHEELSET {
+                    j[row0 + r][row0 + k] = (e.residual[r] - ev.residual[r]) / h;
+                }
+            }
+            // Wheelset rows against the bogie unknowns (primary springs).
+            j[row0 + LATERAL][BOGIE_LATERAL] = ky / sc.force;
+            j[row0 + LATERAL][BOGIE_YAW] = ky * xi / sc.force;
+            j[row0 + YAW][BOGIE_YAW] = kpsi / sc.moment;
+            // Bogie rows against this wheelset's y and α.
+            j[BOGIE_LATERAL][row0 + LATERAL] = ky / sc.force;
+            j[BOGIE_YAW][row0 + LATERAL] = ky * xi / sc.moment;
+            j[BOGIE_YAW][row0 + YAW] = kpsi / sc.moment;
+        }
+        j[BOGIE_LATERAL][BOGIE_LATERAL] = -2.0 * ky / sc.force;
+        j[BOGIE_YAW][BOGIE_YAW] = -self.model.bogie_yaw_stiffness() / sc.moment;
+        let (y1, y2) = (wheelset(0) + LATERAL, wheelset(1) + LATERAL);
+        if ky <= 0.0 {
+            j[BOGIE_LATERAL] = [0.0; N_UNKNOWNS];
+            j[BOGIE_LATERAL][BOGIE_LATERAL] = 1e3;
+            j[BOGIE_LATERAL][y1] = -0.5e3;
+            j[BOGIE_LATERAL][y2] = -0.5e3;
+        }
+        if self.model.bogie_yaw_stiffness() <= 0.0 {
+            j[BOGIE_YAW] = [0.0; N_UNKNOWNS];
+            j[BOGIE_YAW][BOGIE_YAW] = 1e3;
+            j[BOGIE_YAW][y1] = -1e3 / (2.0 * a);
+            j[BOGIE_YAW][y2] = 1e3 / (2.0 * a);
+        }
+        Ok(j)
+    }
+
+    /// A trial step off the geometry's domain is what the line search reports when it stalls.
+    fn reportable(&self, error: &CurvingError) -> bool {
+        matches!(error, CurvingError::Geometry { .. })
+    }
+}

@@ -1,0 +1,317 @@
+//! Steady-state curving: the kineto-static equilibrium of a bogie with two wheelsets and its share
+//! of the car body (paper §2.3, eq. 10–13), derived in docs/model.md §5.
+//!
+//! [`solve`] takes a [`BogieModel`] (from `model::Model::bogie`) and a [`CurveCase`]. The equations
+//! with their named unknowns are in `equations`, solved by damped Newton
+//! ([`crate::numerics::newton`]: backtracking line search, chord steps, a finite-difference
+//! Jacobian over each wheelset's own unknowns with the spring couplings analytic), warm-started
+//! from a previous solution where one is given; `continuation` carries a cold solve on a
+//! geometry with contact jumps in from straight track; `result` holds the result types.
+
+mod continuation;
+mod equations;
+mod result;
+
+pub use crate::vehicle::{BogieModel, CurveCase, GRAVITY_M_S2};
+pub use result::{
+    Creepages, CurvingBogie, CurvingResult, CurvingState, CurvingWheel, CurvingWheelset,
+    WheelContactSummary,
+};
+
+use crate::contact::ContactError;
+use crate::invalid::InvalidInput;
+use crate::numerics::newton::{self, NewtonFailure, NewtonOptions};
+use crate::vehicle::{Motion, WheelsetError};
+use equations::{Equations, N_UNKNOWNS, Scales, Unknowns, index};
+
+/// A wheelset whose last iterate lies this close to a jump of the contact point is taken to
+/// settle at the jump, m: 0.2 mm. Where the lateral force changes sign across a jump the last
+/// iterates of S1002/60E1 stayed within 3 µm of it (0.226 mm at 1:40, 3.715 mm at 1:∞, 6.040
+/// mm at 1:20); the margin leaves room for coarser tables and other profiles.
+const AT_JUMP_M: f64 = 2e-4;
+
+/// Convergence: largest scaled residual (forces over the axle load, moments over axle load × e0).
+pub const TOLERANCE: f64 = 1e-11;
+
+/// Newton's options for the equilibrium: [`TOLERANCE`], 100 iterations, steps halved down to
+/// 1e-6, chord steps while a full step cuts the residual tenfold.
+pub const NEWTON: NewtonOptions = NewtonOptions {
+    tolerance: TOLERANCE,
+    max_iterations: 100,
+    min_step_fraction: 1e-6,
+    chord_ratio: Some(0.1),
+};
+
+/// Errors of the curving solution.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CurvingError {
+    /// An input breaks its rule.
+    #[error(transparent)]
+    Invalid(#[from] InvalidInput),
+
+    /// Newton's method did not converge.
+    #[error(
+        "curving equilibrium did not converge after {iterations} iterations (last scaled residual {residual:e}){hint}"
+    )]
+    NoConvergence {
+        /// Iterations.
+        iterations: usize,
+        /// Last scaled residual.
+        residual: f64,
+        /// A hint at the cause.
+        hint: String,
+    },
+    /// The equilibrium sits at a jump of the contact point: a wheelset would need both contact
+    /// points at once (two-point contact), which the single-point curving model does not carry.
+    #[error(
+        "wheelset {wheelset} settles at the contact-point jump at y = {:.3} mm (last iterate {:.3} mm): its equilibrium needs two-point contact there, sharing the load between the two touches, which raildyn's curving model (one contact per wheel) does not carry; `raildyn contact` lists the jumps",
+        jump_m * 1e3,
+        y_m * 1e3
+    )]
+    AtContactJump {
+        /// 1 leading, 2 trailing.
+        wheelset: usize,
+        /// The wheelset's lateral shift at the last iterate, m.
+        y_m: f64,
+        /// The jump's shift, m.
+        jump_m: f64,
+    },
+    /// Continuation toward the curve stopped where a wheelset reached a jump of the contact
+    /// point: on sharper curves its equilibrium needs two-point contact.
+    #[error(
+        "wheelset {wheelset} reaches the contact-point jump at y = {:.3} mm (at {:.3} mm) already on a curve of radius {:.0} m: on sharper curves its equilibrium needs two-point contact there, sharing the load between the two touches, which raildyn's curving model (one contact per wheel) does not carry; `raildyn contact` lists the jumps",
+        jump_m * 1e3,
+        y_m * 1e3,
+        radius_m.abs()
+    )]
+    AtContactJumpFrom {
+        /// 1 leading, 2 trailing.
+        wheelset: usize,
+        /// The wheelset's lateral shift at the last solved curve, m.
+        y_m: f64,
+        /// The jump's shift, m.
+        jump_m: f64,
+        /// The last solved curve's radius, m.
+        radius_m: f64,
+    },
+    /// The contact geometry refused a position of the solution.
+    #[error("wheelset {wheelset}: {source}")]
+    Geometry {
+        /// 1 leading, 2 trailing.
+        wheelset: usize,
+        /// Why.
+        source: ContactError,
+    },
+    /// The contact mechanics refused.
+    #[error("wheelset {wheelset}: {source}")]
+    Contact {
+        /// 1 leading, 2 trailing.
+        wheelset: usize,
+        /// Why.
+        source: WheelsetError,
+    },
+    /// Newton's path left the tread: the load is more than the wheelsets carry on it.
+    #[error(
+        "no equilibrium on the tread: with a_q = {uncompensated_acceleration_m_s2:.3} m/s² the wheelsets are pushed beyond the contact geometry's range ({source}); lower the speed, add cant (--balanced), or use a larger radius"
+    )]
+    OffTread {
+        /// Uncompensated lateral acceleration, m/s².
+        uncompensated_acceleration_m_s2: f64,
+        /// What the geometry said.
+        source: ContactError,
+    },
+    /// A wheel lifted off in the solution.
+    #[error(
+        "wheelset {wheelset}, {wheel} wheel lifts off (normal force {normal_n:.1} N): the curving load is beyond what the wheelset can carry on the tread"
+    )]
+    WheelLift {
+        /// 1 leading, 2 trailing.
+        wheelset: usize,
+        /// "left" or "right".
+        wheel: &'static str,
+        /// Normal force, N.
+        normal_n: f64,
+    },
+}
+
+/// Solves the equilibrium of `model` in `case`, starting from `warm` if given (else from the
+/// pure-rolling offset).
+///
+/// On a geometry with jumps of the contact point (real profiles), a cold solve that fails is
+/// retried by continuation: the curve's curvature and cant scaled by t from near 0 (straight
+/// track, the centred wheelset) up to 1, each step warm-started from the last, the step halved
+/// where Newton fails. A wheelset whose equilibrium reaches a jump on the way stops it there
+/// ([`CurvingError::AtContactJumpFrom`], with the radius reached): beyond, its equilibrium needs
+/// two contact points on a wheel.
+pub fn solve(
+    model: &BogieModel,
+    case: &CurveCase,
+    warm: Option<&CurvingState>,
+) -> Result<CurvingResult, CurvingError> {
+    let direct = solve_direct(model, case, warm);
+    match &direct {
+        Err(
+            CurvingError::NoConvergence { .. }
+            | CurvingError::OffTread { .. }
+            | CurvingError::AtContactJump { .. },
+        ) if warm.is_none() && !model.geometry.jumps_m().is_empty() => {
+            match continuation::solve(model, case) {
+                Ok(r) => Ok(r),
+                Err(e @ CurvingError::AtContactJumpFrom { .. }) => Err(e),
+                Err(_) => direct,
+            }
+        }
+        _ => direct,
+    }
+}
+
+fn check(case: &CurveCase) -> Result<(), CurvingError> {
+    let bad = |name, value, rule| Err(InvalidInput::new(name, value, rule).into());
+    if !(case.radius_m.is_finite() && case.radius_m != 0.0) {
+        return bad(
+            "radius_m",
+            case.radius_m,
+            "must be finite and non-zero (positive for a left-hand curve)",
+        );
+    }
+    if !(case.speed_m_s.is_finite() && case.speed_m_s > 0.0) {
+        return bad("speed_m_s", case.speed_m_s, "must be positive and finite");
+    }
+    if !case.cant_m.is_finite() {
+        return bad("cant_m", case.cant_m, "must be finite");
+    }
+    Ok(())
+}
+
+/// One Newton solve from `warm` or the pure-rolling offset.
+fn solve_direct(
+    model: &BogieModel,
+    case: &CurveCase,
+    warm: Option<&CurvingState>,
+) -> Result<CurvingResult, CurvingError> {
+    check(case)?;
+    let p = &model.bogie;
+    let aq = case.uncompensated_acceleration_m_s2(model.rail_centre_distance_m);
+    if p.primary_lateral_n_m <= 0.0 && (p.bogie_mass_kg + p.body_share_kg) > 0.0 && aq.abs() > 1e-9
+    {
+        return Err(InvalidInput::new(
+            "primary.lateral_stiffness_n_m",
+            p.primary_lateral_n_m,
+            "must be positive when the bogie carries an uncompensated lateral load (a_q ≠ 0)",
+        )
+        .into());
+    }
+    let sign = case.radius_m.signum();
+    let motion = Motion {
+        speed_m_s: case.speed_m_s,
+        curvature_per_m: 1.0 / case.radius_m,
+    };
+    let gamma = model
+        .equivalent_conicity()
+        .map_err(|source| CurvingError::Geometry {
+            wheelset: 1,
+            source,
+        })?;
+    if !(gamma.is_finite() && gamma > 0.0) {
+        return Err(InvalidInput::new(
+            "equivalent_conicity",
+            gamma,
+            "the geometry's conicity must be positive for a pure-rolling offset",
+        )
+        .into());
+    }
+    // Eq. (10): the pure-rolling offset y0 = r0·e0/(γe·Rc), outward.
+    let y0 = -sign * p.rolling_radius_m * (0.5 * model.rail_centre_distance_m)
+        / (gamma * case.radius_m.abs());
+    // A table's centre may be nearly flat (S1002 on 60E1 at 1:20: γe = 0.009 there), its
+    // offset far beyond the flange: start inside the table instead.
+    let start = match model.geometry.range_m() {
+        Some(range) => y0.clamp(-0.5 * range, 0.5 * range),
+        None => y0,
+    };
+    let scales = Scales::of(model);
+    let equations = Equations {
+        model,
+        motion,
+        // Centrifugal loads, lateral components (outward is −y in a left-hand curve).
+        wheelset_centrifugal_n: -sign * p.wheelset_mass_kg * aq,
+        bogie_centrifugal_n: -sign * (p.bogie_mass_kg + p.body_share_kg) * aq,
+        scales,
+    };
+    let n0 = p.axle_load_n * 0.5 / scales.normal;
+    let u0 = match warm {
+        Some(s) => s.0,
+        None => Unknowns::start(start, n0),
+    };
+    match newton::solve(&equations, u0, &NEWTON) {
+        Ok(s) => result::assemble(
+            model,
+            result::Solved {
+                u: s.u,
+                evals: s.eval,
+                newton: s.stats,
+                y0,
+                gamma,
+                aq,
+                case,
+                sign,
+            },
+        ),
+        Err(NewtonFailure::Evaluation(e)) => Err(e),
+        Err(NewtonFailure::Singular { stats, .. }) => Err(CurvingError::NoConvergence {
+            iterations: stats.iterations,
+            residual: stats.residual(),
+            hint: ": the Jacobian is singular (no lateral or yaw restraint anywhere?)".into(),
+        }),
+        Err(NewtonFailure::MaxIterations { u, stats }) => Err(no_convergence(
+            model,
+            stats.iterations,
+            stats.residual(),
+            &u,
+        )),
+        Err(NewtonFailure::LineSearch { u, stats, error }) => Err(match error {
+            Some(CurvingError::Geometry { source, .. }) => CurvingError::OffTread {
+                uncompensated_acceleration_m_s2: aq,
+                source,
+            },
+            _ => no_convergence(model, stats.iterations, stats.residual(), &u),
+        }),
+    }
+}
+
+/// The failure at the last iterate `u`: at a jump of the contact point if a wheelset sits within
+/// [`AT_JUMP_M`] of one (there the equilibrium needs two contact points per wheel), else a stalled
+/// line search.
+fn no_convergence(
+    model: &BogieModel,
+    iterations: usize,
+    residual: f64,
+    u: &[f64; N_UNKNOWNS],
+) -> CurvingError {
+    let jumps = model.geometry.jumps_m();
+    for wheelset in [1, 2] {
+        let y = u[index::wheelset(wheelset - 1) + index::LATERAL];
+        if let Some(jump) = nearest_jump(&jumps, y) {
+            return CurvingError::AtContactJump {
+                wheelset,
+                y_m: y,
+                jump_m: jump,
+            };
+        }
+    }
+    CurvingError::NoConvergence {
+        iterations,
+        residual,
+        hint: ": the line search stalled (flange contact or saturated creep beyond what the model carries?)".into(),
+    }
+}
+
+/// The jump nearest to shift y, if within [`AT_JUMP_M`], m.
+fn nearest_jump(jumps: &[f64], y: f64) -> Option<f64> {
+    jumps
+        .iter()
+        .copied()
+        .filter(|j| (j - y).abs() <= AT_JUMP_M)
+        .min_by(|a, b| (a - y).abs().total_cmp(&(b - y).abs()))
+}

@@ -1,0 +1,196 @@
+//! Model assembly: a validated [`Config`] in, the typed physical models of the layers below out
+//! (contact geometry, creep, the bogie for curving, the linear systems of the stability
+//! analysis). No physics of its own: each piece is built by the layer that owns it from the
+//! parameters the config gives.
+//!
+//! [`Model`] holds a config with its contact geometry, built once (a profile table is the costly
+//! part) and shared by everything built from it; [`GeometryCache`] reuses geometries across the
+//! configs of a sweep.
+//!
+//! ```
+//! use raildyn::config::{Config, Param};
+//! use raildyn::model::Model;
+//! use raildyn::analysis::curving;
+//!
+//! let config = Config::default().with(Param::TrackCurveRadiusM, 500.0)?;
+//! let model = Model::new(config)?;
+//! let r = curving::solve(&model.bogie()?, &model.curve_case(), None)?;
+//! assert!(r.wheelsets[0].lateral_rel_pure_rolling_outward_m > 0.0); // the paper's y*11 > 0
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod creep;
+mod geometry;
+mod vehicle;
+
+pub use creep::{ContactMechanics, contact_mechanics, creep_law, creep_model, fastsim, polach};
+pub use geometry::{
+    GeometryCache, constants, contact_geometry, profile_table, profile_wheelset, two_arc,
+};
+pub use vehicle::{bogie_parameters, curve_case, vehicle_parameters, wheelset_inertia};
+
+use crate::config::{CoefficientsFrom, Config};
+use crate::contact::flange::FlangeCriterion;
+use crate::contact::{ContactError, ContactGeometry, TwoArcConstants};
+use crate::creep::{CreepCoefficients, CreepError};
+use crate::invalid::InvalidInput;
+use crate::vehicle::linear::{CentredContact, LinearSystem, WheelsetMatrices, wheelset_matrices};
+use crate::vehicle::systems::{StabilityModel, stability_system};
+use crate::vehicle::{BogieModel, CurveCase, GRAVITY_M_S2};
+use std::sync::Arc;
+
+/// A model that cannot be built from a (validated) config.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// The contact geometry.
+    #[error(transparent)]
+    Contact(#[from] ContactError),
+    /// The creep model.
+    #[error(transparent)]
+    Creep(#[from] CreepError),
+}
+
+/// A validated config with its contact geometry.
+#[derive(Clone)]
+pub struct Model {
+    config: Config,
+    geometry: Arc<dyn ContactGeometry>,
+}
+
+impl std::fmt::Debug for Model {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Model")
+            .field("config", &self.config)
+            .field("geometry", &self.geometry.name())
+            .finish()
+    }
+}
+
+impl Model {
+    /// Builds the contact geometry of `config` (validated: [`crate::config::load`] or
+    /// [`Config::with`] made it).
+    pub fn new(config: Config) -> Result<Self, ModelError> {
+        let geometry = contact_geometry(&config)?;
+        Ok(Self { config, geometry })
+    }
+
+    /// `config` with a geometry already built from it (or from a config that differs only in
+    /// what the geometry does not depend on).
+    pub fn with_geometry(config: Config, geometry: Arc<dyn ContactGeometry>) -> Self {
+        Self { config, geometry }
+    }
+
+    /// `config` with its geometry from `cache`.
+    pub fn cached(config: Config, cache: &GeometryCache) -> Result<Self, ModelError> {
+        let geometry = cache.geometry(&config)?;
+        Ok(Self { config, geometry })
+    }
+
+    /// The config.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The contact geometry.
+    pub fn geometry(&self) -> &Arc<dyn ContactGeometry> {
+        &self.geometry
+    }
+
+    /// The central constants of the geometry ([`constants`]).
+    pub fn constants(&self) -> Result<TwoArcConstants, ContactError> {
+        constants(&self.config, self.geometry.as_ref())
+    }
+
+    /// The bogie with its wheelsets' contact, for steady curving.
+    pub fn bogie(&self) -> Result<BogieModel, ModelError> {
+        let c = &self.config;
+        Ok(BogieModel {
+            bogie: bogie_parameters(c),
+            geometry: self.geometry.clone(),
+            creep: creep_model(c)?,
+            effects: c.effects,
+            flange: FlangeCriterion::with_clearance(c.contact.flangeway_clearance_m),
+            rail_centre_distance_m: 2.0 * c.wheelset.contact_half_distance_m,
+        })
+    }
+
+    /// The curve of `[track]` at the speed of `[operation]`.
+    pub fn curve_case(&self) -> CurveCase {
+        curve_case(&self.config)
+    }
+
+    /// The centred contact of the geometry: slopes by central differences at the centre, or by
+    /// harmonic linearisation at [`Config::linearisation_amplitude_m`] (always for profiles, at
+    /// 3 mm unless set).
+    pub fn centred_contact(&self) -> Result<CentredContact, ContactError> {
+        let g = self.geometry.as_ref();
+        match self.config.linearisation_amplitude_m() {
+            Some(a) => CentredContact::harmonic(g, a),
+            None => CentredContact::from_geometry(g),
+        }
+    }
+
+    /// Creep coefficients of the centred wheel: given, or Hertz's under `N = W·g/(2·cos δ'0)`.
+    pub fn centred_creep_coefficients(&self) -> Result<CreepCoefficients, ModelError> {
+        let c = &self.config;
+        if c.creep.coefficients == CoefficientsFrom::Given {
+            return Ok(c.creep.given_coefficients());
+        }
+        let centre = self.geometry.evaluate(0.0, 0.0)?;
+        let k = centre
+            .left
+            .curvatures
+            .ok_or(CreepError::Invalid(InvalidInput::new(
+                "contact curvature",
+                f64::NAN,
+                "the contact model has none (knife-edge rails)",
+            )))?;
+        let n = c.wheelset.load_kg * GRAVITY_M_S2 / (2.0 * centre.left.contact_angle_rad.cos());
+        Ok(contact_mechanics(c, k.a_per_m(), k.b_per_m(), n)?.coefficients)
+    }
+
+    /// What the linear models take from the contact: the centred contact and the centred creep
+    /// coefficients.
+    pub fn linearisation(&self) -> Result<(CentredContact, CreepCoefficients), ModelError> {
+        Ok((self.centred_contact()?, self.centred_creep_coefficients()?))
+    }
+
+    /// The wheelset's linear matrices about `centre` with the coefficients `f`.
+    pub fn wheelset_matrices(
+        &self,
+        centre: &CentredContact,
+        f: &CreepCoefficients,
+    ) -> WheelsetMatrices {
+        wheelset_matrices(
+            centre,
+            &wheelset_inertia(&self.config),
+            f,
+            self.config.effects,
+        )
+    }
+
+    /// The linear system of a stability model.
+    pub fn stability_system(&self, which: StabilityModel) -> Result<LinearSystem, ModelError> {
+        let (centre, f) = self.linearisation()?;
+        Ok(self.stability_system_of(which, &centre, &f))
+    }
+
+    /// [`Model::stability_system`] about a centred contact and with creep coefficients already
+    /// at hand ([`Model::linearisation`]; the paper's Table 1 keeps the loaded wheel's
+    /// coefficients for its weightless case).
+    pub fn stability_system_of(
+        &self,
+        which: StabilityModel,
+        centre: &CentredContact,
+        f: &CreepCoefficients,
+    ) -> LinearSystem {
+        let ws = self.wheelset_matrices(centre, f);
+        stability_system(
+            which,
+            &vehicle_parameters(&self.config),
+            &ws,
+            centre.roll_coefficient,
+        )
+    }
+}

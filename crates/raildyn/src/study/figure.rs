@@ -1,0 +1,34 @@
+//! A figure as data: its curves, title and axis labels, for a renderer to draw (the CLI's SVG and
+//! PNG) and to write as CSV.
+
+use serde::Serialize;
+
+/// One curve.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Series {
+    /// Legend text.
+    pub label: String,
+    /// Points (x, y); a non-finite y ends the current segment.
+    pub points: Vec<(f64, f64)>,
+    /// Dashed line (a second quantity in the colours of the first).
+    pub dashed: bool,
+}
+
+/// A line chart.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Figure {
+    /// File stem of its files (`fig5`, `locus`, …).
+    pub id: String,
+    /// Title above the plot.
+    pub title: String,
+    /// x-axis label (with unit).
+    pub x_label: String,
+    /// y-axis label (with unit).
+    pub y_label: String,
+    /// Logarithmic x axis.
+    pub log_x: bool,
+    /// The curves.
+    pub series: Vec<Series>,
+    /// Names of the x and y columns of its data (`curve_radius_m,y_star_outward_mm`).
+    pub columns: String,
+}

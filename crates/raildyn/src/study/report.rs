@@ -1,0 +1,439 @@
+//! The paper's whole study as data — the main job behind `raildyn report`: the contact geometry
+//! per rail inclination, the data of Figures 5–11 and Table 1, the free wheelset's root locus, the
+//! measured-profile section, and each of the paper's claims checked. A renderer (the CLI's HTML,
+//! Markdown, SVG/PNG and CSV, or a notebook) only lays it out; every label that names a
+//! parameter (W, β, γe) is taken from the configuration the study ran on.
+
+use super::figure::{Figure, Series};
+use super::paper_curving::{CurvingFigure, CurvingPoint, PAPER_BETAS_DEG, paper_figures};
+use super::paper_profiles::{ProfileSection, profile_section};
+use super::paper_stability::{
+    PAPER_CONICITIES, StabilityCurve, StabilityPoint, TABLE1_BETA_RAD, TABLE1_VC_M_S,
+    critical_speed_vs_inclination,
+};
+use super::report_verdicts::verdicts;
+use crate::analysis::stability::{CriticalSpeed, StabilityError};
+use crate::config::{Config, ConfigError, Param};
+use crate::contact::{ContactError, TreadShape, TwoArcConstants};
+use crate::model::{self, Model, ModelError};
+use crate::vehicle::StabilityModel;
+use serde::Serialize;
+
+/// Why the study could not be made.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum StudyError {
+    /// A configuration of the study is refused (`report(None)` text).
+    #[error("{0}")]
+    Config(String),
+    /// A model could not be built.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The contact geometry refused.
+    #[error(transparent)]
+    Contact(#[from] ContactError),
+    /// The stability analysis failed.
+    #[error(transparent)]
+    Stability(#[from] StabilityError),
+    /// The measured-profile section failed (an internal failure: its inputs are built in).
+    #[error("measured profiles: {0}")]
+    Profiles(String),
+}
+
+impl From<ConfigError> for StudyError {
+    fn from(e: ConfigError) -> Self {
+        Self::Config(e.report(None))
+    }
+}
+
+/// A checked claim of the paper.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Verdict {
+    /// The figure (or table) the claim is read from.
+    pub figure: &'static str,
+    /// The claim.
+    pub claim: &'static str,
+    /// `holds`, `holds for α12 only`, `contradicted`.
+    pub verdict: &'static str,
+    /// What raildyn computed.
+    pub detail: String,
+}
+
+impl Verdict {
+    /// True for a verdict that (at least partly) confirms the claim.
+    pub fn holds(&self) -> bool {
+        self.verdict.starts_with("holds")
+    }
+}
+
+/// The two-arc constants at one rail inclination (γe of the config held, R from eq. 4).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ContactAtInclination {
+    /// β, degrees.
+    pub beta_deg: f64,
+    /// β, rad.
+    pub beta_rad: f64,
+    /// The constants.
+    pub constants: TwoArcConstants,
+    /// `concave`, `straight`, `convex`.
+    pub tread: String,
+    /// Why the row is unusual, if it is.
+    pub note: String,
+}
+
+/// What the critical-speed search gave for one Table 1 cell.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// Unstable already at the lowest speed searched, m/s.
+    UnstableFrom(f64),
+    /// Stable up to the highest speed searched, m/s.
+    StableTo(f64),
+    /// The critical speed, m/s.
+    CriticalSpeed(f64),
+    /// The point failed: why.
+    Failed(String),
+}
+
+impl std::fmt::Display for Outcome {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::UnstableFrom(v) => write!(f, "unstable from {v} m/s"),
+            Self::StableTo(v) => write!(f, "stable to {v} m/s"),
+            Self::CriticalSpeed(v) => write!(f, "{v:.2} m/s"),
+            Self::Failed(e) => f.write_str(e),
+        }
+    }
+}
+
+impl Outcome {
+    fn of(p: &StabilityPoint) -> Self {
+        match p.critical {
+            Some(c) if c.unstable_from_start => Self::UnstableFrom(c.speed_min_m_s),
+            Some(c) if c.stable_throughout => Self::StableTo(c.speed_max_m_s),
+            Some(c) => Self::CriticalSpeed(c.critical_speed_m_s.unwrap_or(f64::NAN)),
+            None => Self::Failed(p.error.clone().unwrap_or_default()),
+        }
+    }
+}
+
+/// One row of Table 1: the paper's critical speeds and raildyn's.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Table1Row {
+    /// γe.
+    pub equivalent_conicity: f64,
+    /// β, rad.
+    pub beta_rad: f64,
+    /// The paper's values, m/s: (loaded, unloaded).
+    pub paper_vc_m_s: (f64, f64),
+    /// raildyn at the config's load.
+    pub loaded: Outcome,
+    /// raildyn at W = 0.
+    pub unloaded: Outcome,
+}
+
+/// The whole study.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PaperStudy {
+    /// The configuration it ran on.
+    pub config: Config,
+    /// Whether that is the embedded default.
+    pub on_defaults: bool,
+    /// The paper's claims, checked.
+    pub verdicts: Vec<Verdict>,
+    /// The two-arc constants per rail inclination (the paper's β and Table 1's).
+    pub contact: Vec<ContactAtInclination>,
+    /// Figures 5–11, the root locus and the profile section's contact angle.
+    pub figures: Vec<Figure>,
+    /// Table 1.
+    pub table1: Vec<Table1Row>,
+    /// The free wheelset at the config's parameters.
+    pub free_wheelset: CriticalSpeed,
+    /// γe of the config's geometry (the summary's label).
+    pub equivalent_conicity: f64,
+    /// The measured-profile section.
+    pub profiles: ProfileSection,
+}
+
+/// The search range of the free wheelset's critical speed in Figures 10–11 and Table 1, m/s.
+const VC_RANGE_M_S: (f64, f64) = (0.1, 300.0);
+
+/// The constants at the paper's β and Table 1's.
+fn contact_rows(cfg: &Config) -> Result<Vec<ContactAtInclination>, StudyError> {
+    let betas: Vec<(f64, f64)> = PAPER_BETAS_DEG
+        .iter()
+        .map(|d| (*d, d.to_radians()))
+        .chain(TABLE1_BETA_RAD.iter().map(|r| (r.to_degrees(), *r)))
+        .collect();
+    let mut rows = Vec::with_capacity(betas.len());
+    for (deg, rad) in betas {
+        let c = cfg.with(Param::TrackRailInclinationRad, rad)?;
+        let k = model::two_arc(&c)?.constants();
+        let mut note = Vec::new();
+        if k.tread_shape != TreadShape::Concave {
+            note.push("convex or straight tread: not a worn-wheel shape");
+        }
+        if k.effective_contact_angle_rad > 0.35 {
+            note.push("δ'0 above 20°: a flange-root contact angle, not a tread");
+        }
+        rows.push(ContactAtInclination {
+            beta_deg: deg,
+            beta_rad: rad,
+            tread: format!("{:?}", k.tread_shape).to_lowercase(),
+            constants: k,
+            note: note.join("; "),
+        });
+    }
+    Ok(rows)
+}
+
+/// Table 1 at the config's load and at W = 0.
+fn table1(cfg: &Config, loads: &[f64; 2]) -> Vec<Table1Row> {
+    PAPER_CONICITIES
+        .iter()
+        .enumerate()
+        .map(|(k, &g)| {
+            let c = critical_speed_vs_inclination(
+                cfg,
+                &[g],
+                loads,
+                &[TABLE1_BETA_RAD[k]],
+                VC_RANGE_M_S,
+            );
+            Table1Row {
+                equivalent_conicity: g,
+                beta_rad: TABLE1_BETA_RAD[k],
+                paper_vc_m_s: TABLE1_VC_M_S[k],
+                loaded: Outcome::of(&c[1].points[0]),
+                unloaded: Outcome::of(&c[0].points[0]),
+            }
+        })
+        .collect()
+}
+
+/// Thousands grouped by spaces: 17000 → "17 000".
+pub fn grouped(v: f64) -> String {
+    let s = format!("{:.0}", v.abs());
+    let mut out = String::new();
+    for (i, ch) in s.chars().enumerate() {
+        if i > 0 && (s.len() - i) % 3 == 0 {
+            out.push(' ');
+        }
+        out.push(ch);
+    }
+    if v < 0.0 { format!("-{out}") } else { out }
+}
+
+/// A quantity of a curving point with its legend name.
+type Quantity = (&'static str, fn(&CurvingPoint) -> f64);
+
+/// The curving figures' series: one per (quantity, β), the second quantity dashed.
+fn curving_series(fig: &CurvingFigure, pick: &[Quantity], scale: f64) -> Vec<Series> {
+    let mut out = Vec::new();
+    for (k, (name, f)) in pick.iter().enumerate() {
+        for s in &fig.series {
+            out.push(Series {
+                label: format!("{name} β={:.0}°", s.beta_deg),
+                points: s.points.iter().map(|p| (p.x, f(p) * scale)).collect(),
+                dashed: k > 0,
+            });
+        }
+    }
+    out
+}
+
+/// The critical speed per β of each conicity at one load (0 where unstable at any speed).
+fn vc_series(curves: &[StabilityCurve], load: f64) -> Vec<Series> {
+    curves
+        .iter()
+        .filter(|c| c.load_kg == load)
+        .map(|c| Series {
+            dashed: false,
+            label: format!("γe={}", c.equivalent_conicity),
+            points: c
+                .points
+                .iter()
+                .map(|p| {
+                    let v = match p.critical {
+                        Some(cs) if cs.unstable_from_start => 0.0,
+                        Some(cs) => cs.critical_speed_m_s.unwrap_or(f64::NAN),
+                        None => f64::NAN,
+                    };
+                    (p.beta_rad, v)
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+fn figure(
+    id: &str,
+    title: String,
+    x: &str,
+    y: &str,
+    log_x: bool,
+    series: Vec<Series>,
+    columns: &str,
+) -> Figure {
+    Figure {
+        id: id.into(),
+        title,
+        x_label: x.into(),
+        y_label: y.into(),
+        log_x,
+        series,
+        columns: columns.into(),
+    }
+}
+
+/// Figures 5–9 from the curving sweeps.
+fn curving_figures(figs: &[CurvingFigure]) -> Vec<Figure> {
+    let (f5, f6, f7) = (&figs[0], &figs[1], &figs[2]);
+    let y11: Quantity = ("y*11", |p| p.y_star_leading_outward_m);
+    let y12: Quantity = ("y*12", |p| p.y_star_trailing_outward_m);
+    let a11: Quantity = ("α11", |p| p.yaw_leading_rad);
+    let a12: Quantity = ("α12", |p| p.yaw_trailing_rad);
+    vec![
+        figure(
+            "fig5",
+            "Figure 5: y*11, y*12 versus Rc".into(),
+            "Rc [m]",
+            "y* outward [mm]",
+            false,
+            curving_series(f5, &[y11, y12], 1e3),
+            "curve_radius_m,y_star_outward_mm",
+        ),
+        figure(
+            "fig6",
+            "Figure 6: y*11 versus Kx (Rc = 500 m)".into(),
+            "Kx [N/m]",
+            "y*11 outward [mm]",
+            true,
+            curving_series(f6, &[y11], 1e3),
+            "primary_longitudinal_stiffness_n_m,y_star_outward_mm",
+        ),
+        figure(
+            "fig7",
+            "Figure 7: y*11 versus γe (Rc = 500 m)".into(),
+            "γe [-]",
+            "y*11 outward [mm]",
+            false,
+            curving_series(f7, &[y11], 1e3),
+            "equivalent_conicity,y_star_outward_mm",
+        ),
+        figure(
+            "fig8",
+            "Figure 8: α11 versus Kx (Rc = 500 m)".into(),
+            "Kx [N/m]",
+            "α11 [mrad]",
+            true,
+            curving_series(f6, &[a11], 1e3),
+            "primary_longitudinal_stiffness_n_m,yaw_mrad",
+        ),
+        figure(
+            "fig9",
+            "Figure 9: α11, α12 versus Rc".into(),
+            "Rc [m]",
+            "yaw [mrad]",
+            false,
+            curving_series(f5, &[a11, a12], 1e3),
+            "curve_radius_m,yaw_mrad",
+        ),
+    ]
+}
+
+/// The free wheelset's least-damped eigenvalue and its frequency over 1–60 m/s.
+fn locus_figure(free: &crate::vehicle::linear::LinearSystem) -> Result<Figure, StudyError> {
+    let speeds: Vec<f64> = (0..40).map(|i| 1.0 * 60f64.powf(i as f64 / 39.0)).collect();
+    let locus = free.root_locus(&speeds)?;
+    let lead: Vec<(f64, f64)> = locus.iter().map(|(v, ev)| (*v, ev[0].0)).collect();
+    let freq: Vec<(f64, f64)> = locus
+        .iter()
+        .map(|(v, ev)| (*v, ev[0].1.abs() / (2.0 * std::f64::consts::PI)))
+        .collect();
+    let series = vec![
+        Series {
+            label: "Re λ".into(),
+            points: lead,
+            dashed: false,
+        },
+        Series {
+            label: "f [Hz]".into(),
+            points: freq,
+            dashed: false,
+        },
+    ];
+    Ok(figure(
+        "locus",
+        "Free wheelset: least-damped eigenvalue versus V".into(),
+        "V [m/s]",
+        "Re λ [1/s] / f [Hz]",
+        true,
+        series,
+        "speed_m_s,value",
+    ))
+}
+
+/// The paper's study on `cfg`: Figures 5–9 (curving), 10–11 and Table 1 (the free wheelset's
+/// critical speed versus β, unloaded and at the config's load), the root locus, the profile
+/// section, and the verdicts.
+pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
+    let contact = contact_rows(cfg)?;
+    let curving = paper_figures(cfg);
+    let load = cfg.wheelset.load_kg;
+    let loads = [0.0, load];
+    let stab_betas: Vec<f64> = (0..=60).map(|i| i as f64 * 0.005).collect();
+    let curves =
+        critical_speed_vs_inclination(cfg, &PAPER_CONICITIES, &loads, &stab_betas, VC_RANGE_M_S);
+    let table1 = table1(cfg, &loads);
+    let free_model = Model::new(cfg.clone())?;
+    let free = free_model.stability_system(StabilityModel::FreeWheelset)?;
+    let free_vc = free.critical_speed(1.0, 300.0, 40)?;
+    let equivalent_conicity = free_model.centred_contact()?.conicity;
+    let profiles = profile_section(cfg)?;
+
+    let mut figures = curving_figures(&curving);
+    figures.push(figure(
+        "fig10",
+        "Figure 10: free wheelset Vc versus β (W = 0; 0 = unstable at any speed)".into(),
+        "β [rad]",
+        "Vc [m/s]",
+        false,
+        vc_series(&curves, 0.0),
+        "beta_rad,critical_speed_m_s",
+    ));
+    figures.push(figure(
+        "fig11",
+        format!(
+            "Figure 11: free wheelset Vc versus β (W = {} kg)",
+            grouped(load)
+        ),
+        "β [rad]",
+        "Vc [m/s]",
+        false,
+        vc_series(&curves, load),
+        "beta_rad,critical_speed_m_s",
+    ));
+    figures.push(locus_figure(&free)?);
+    figures.push(figure(
+        "profiles",
+        "S1002 on 60E1 at 1:40 with roll: contact angle versus y".into(),
+        "y [mm]",
+        "δ [rad]",
+        false,
+        profiles.contact_angle.clone(),
+        "y_mm,contact_angle_rad",
+    ));
+    let verdicts = verdicts(&curving, &curves, &table1);
+    Ok(PaperStudy {
+        on_defaults: *cfg == Config::default(),
+        config: cfg.clone(),
+        verdicts,
+        contact,
+        figures,
+        table1,
+        free_wheelset: free_vc,
+        equivalent_conicity,
+        profiles,
+    })
+}

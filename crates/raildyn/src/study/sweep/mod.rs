@@ -1,0 +1,333 @@
+//! Any analysis over a full grid of typed parameters ([`Sweep`]): each case is the base config
+//! with the case's changes applied and validated (no TOML text per case), the model assembled
+//! with the contact geometry reused across cases that share it ([`GeometryCache`]), and the
+//! requested fields picked out of the result ([`fields::pick`]).
+//!
+//! Curving cases are warm-started from their neighbour along the last (fastest) parameter, in
+//! chains of at most [`WARM_CHAIN`] cases that start at fixed positions of the grid: a case's
+//! result depends only on the grid, never on how the cases are split over threads or shards
+//! (a split inside a chain recomputes the chain's head). A warm solve that fails is repeated
+//! cold.
+
+pub mod fields;
+mod grid;
+
+pub use grid::{Grid, MAX_CASES, Parameter, ParameterError, parse_parameter, parse_values};
+
+use crate::analysis::curving::{self, CurvingState};
+use crate::config::{Config, ConfigError, Location, Unit};
+use crate::contact::conicity::{ConicityMethod, DeltaR, GEOMETRY_RANGE_M};
+use crate::model::{GeometryCache, Model};
+use crate::vehicle::StabilityModel;
+use fields::FieldPath;
+use rayon::prelude::*;
+use serde_json::Value;
+use std::ops::Range;
+
+/// The longest chain of warm starts along the last parameter (cases).
+pub const WARM_CHAIN: u64 = 64;
+
+/// The analysis run for each case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Analysis {
+    /// Steady curving (`analysis::curving`).
+    Curve,
+    /// The critical speed of a linear model over 1–300 m/s.
+    Stability(StabilityModel),
+    /// The central constants of the contact geometry.
+    Contact,
+    /// EN 15302 Annex B tan γe of the geometry's Δr over ±10 mm, at 1 … 7 mm.
+    Conicity,
+}
+
+impl Analysis {
+    /// The fields a sweep reports when none are asked for.
+    pub fn default_fields(self) -> &'static [&'static str] {
+        match self {
+            Self::Stability(_) => &[
+                "critical_speed_m_s",
+                "hunting_frequency_hz",
+                "stable_throughout",
+                "unstable_from_start",
+            ],
+            Self::Contact => &[
+                "equivalent_conicity",
+                "roll_coefficient",
+                "wheel_transverse_radius_m",
+                "tread_shape",
+            ],
+            Self::Conicity => &[
+                "amplitude_1mm",
+                "amplitude_3mm",
+                "amplitude_5mm",
+                "amplitude_7mm",
+            ],
+            Self::Curve => &[
+                "wheelsets.0.lateral_rel_pure_rolling_outward_m",
+                "wheelsets.1.lateral_rel_pure_rolling_outward_m",
+                "wheelsets.0.yaw_rad",
+                "wheelsets.1.yaw_rad",
+                "iterations",
+            ],
+        }
+    }
+
+    /// The name of the analysis as on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Curve => "curve",
+            Self::Stability(_) => "stability",
+            Self::Contact => "contact",
+            Self::Conicity => "conicity",
+        }
+    }
+}
+
+/// One case's outcome.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Case number (the last parameter fastest).
+    pub case: u64,
+    /// The value of each field as JSON (`None`: the result has no such field), or why the case
+    /// failed.
+    pub outcome: Result<Vec<Option<Value>>, String>,
+}
+
+/// A grid of cases of one analysis on a base config.
+#[derive(Debug)]
+pub struct Sweep {
+    base: Config,
+    grid: Grid,
+    analysis: Analysis,
+    fields: Vec<FieldPath>,
+    cache: GeometryCache,
+}
+
+/// What one case gives besides its row: the state for the next case's warm start.
+type Evaluated = (Result<Vec<Option<Value>>, String>, Option<CurvingState>);
+
+impl Sweep {
+    /// A sweep of `analysis` over `grid` on `base`, reporting `fields` (dotted paths into the
+    /// analysis' JSON result). An empty field name is refused.
+    pub fn new(
+        base: Config,
+        grid: Grid,
+        analysis: Analysis,
+        fields: &[String],
+    ) -> Result<Self, String> {
+        let fields = fields
+            .iter()
+            .map(|f| FieldPath::parse(f).ok_or_else(|| format!("{f:?}: an empty field name")))
+            .collect::<Result<_, _>>()?;
+        Ok(Self {
+            base,
+            grid,
+            analysis,
+            fields,
+            cache: GeometryCache::new(),
+        })
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// Number of cases.
+    pub fn len(&self) -> u64 {
+        self.grid.len()
+    }
+
+    /// True for a grid without cases.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The requested fields that the first case's result does not have (none when the first
+    /// case fails: then nothing is known about the fields).
+    pub fn missing_fields(&self, names: &[String]) -> Vec<String> {
+        match self.evaluate(0, None).0 {
+            Ok(values) => names
+                .iter()
+                .zip(values)
+                .filter(|(_, v)| v.is_none())
+                .map(|(n, _)| n.clone())
+                .collect(),
+            Err(_) => Vec::new(),
+        }
+    }
+
+    /// The first case of the warm-start chain that holds case `c`.
+    fn chain_start(&self, c: u64) -> u64 {
+        let run = self
+            .grid
+            .parameters
+            .last()
+            .map_or(1, |p| p.values.len() as u64);
+        c - (c % run) % WARM_CHAIN
+    }
+
+    /// The rows of `cases`, in order, on this thread.
+    pub fn rows(&self, cases: Range<u64>) -> Vec<Row> {
+        let end = cases.end.min(self.len());
+        let mut out = Vec::with_capacity(end.saturating_sub(cases.start) as usize);
+        if cases.start >= end {
+            return out;
+        }
+        let mut c = self.chain_start(cases.start);
+        let mut warm: Option<CurvingState> = None;
+        while c < end {
+            if self.chain_start(c) == c {
+                warm = None;
+            }
+            let (outcome, state) = self.evaluate(c, warm.as_ref());
+            warm = state;
+            if c >= cases.start {
+                out.push(Row { case: c, outcome });
+            }
+            c += 1;
+        }
+        out
+    }
+
+    /// The rows of `cases`, in order, computed on rayon's current thread pool chain by chain;
+    /// `progress` is told the number of cases of each finished chain. The same rows as
+    /// [`Sweep::rows`], whatever the number of threads.
+    pub fn rows_parallel(&self, cases: Range<u64>, progress: &(dyn Fn(u64) + Sync)) -> Vec<Row> {
+        let end = cases.end.min(self.len());
+        let mut pieces = Vec::new();
+        let mut a = cases.start;
+        while a < end {
+            let run = self
+                .grid
+                .parameters
+                .last()
+                .map_or(1, |p| p.values.len() as u64);
+            let start = self.chain_start(a);
+            // The chain ends WARM_CHAIN cases on, or where its run of the last parameter does.
+            let b = (start + WARM_CHAIN).min(start - start % run + run).min(end);
+            pieces.push(a..b);
+            a = b;
+        }
+        let parts: Vec<Vec<Row>> = pieces
+            .into_par_iter()
+            .map(|r| {
+                let n = r.end - r.start;
+                let rows = self.rows(r);
+                progress(n);
+                rows
+            })
+            .collect();
+        parts.into_iter().flatten().collect()
+    }
+
+    /// A validation error of case `idx` located at the swept key that caused it, as a `--set`
+    /// of that key would be.
+    fn locate(&self, mut e: ConfigError, idx: &[usize]) -> String {
+        let at = e.key().and_then(|key| {
+            self.grid
+                .parameters
+                .iter()
+                .zip(idx)
+                .rev()
+                .find(|(p, i)| p.assignments[**i].param.key() == key)
+        });
+        if let Some((p, &i)) = at {
+            let a = &p.assignments[i];
+            if a.unit == Unit::Millimetre {
+                if let ConfigError::Invalid { input, .. } = &mut e {
+                    input.name = a.key.clone().into();
+                }
+            }
+            e.set_location(Location::Override(format!("{}={}", p.key, p.values[i])));
+        }
+        e.report(None)
+    }
+
+    /// The config of case `c`, validated.
+    pub fn config(&self, c: u64) -> Result<Config, String> {
+        let idx = self.grid.indexes(c);
+        let mut cfg = self.base.clone();
+        for (p, &i) in self.grid.parameters.iter().zip(&idx) {
+            p.assignments[i]
+                .apply(&mut cfg)
+                .map_err(|e| self.locate(e, &idx))?;
+        }
+        cfg.validate().map_err(|e| self.locate(e, &idx))?;
+        Ok(cfg)
+    }
+
+    /// Case `c`, warm-started from `warm` where the analysis has a state.
+    fn evaluate(&self, c: u64, warm: Option<&CurvingState>) -> Evaluated {
+        let model = match self
+            .config(c)
+            .and_then(|cfg| Model::cached(cfg, &self.cache).map_err(|e| e.to_string()))
+        {
+            Ok(m) => m,
+            Err(e) => return (Err(e), None),
+        };
+        let pick = |v: &dyn erased::Pick| Ok(v.pick(&self.fields));
+        match self.analysis {
+            Analysis::Curve => {
+                let solved = model.bogie().map_err(|e| e.to_string()).and_then(|bogie| {
+                    let case = model.curve_case();
+                    let warm_solve = warm.and_then(|w| curving::solve(&bogie, &case, Some(w)).ok());
+                    match warm_solve {
+                        Some(r) => Ok(r),
+                        None => curving::solve(&bogie, &case, None).map_err(|e| e.to_string()),
+                    }
+                });
+                match solved {
+                    Ok(r) => (pick(&r), Some(r.state)),
+                    Err(e) => (Err(e), None),
+                }
+            }
+            Analysis::Stability(which) => {
+                let r = model
+                    .stability_system(which)
+                    .map_err(|e| e.to_string())
+                    .and_then(|s| s.critical_speed(1.0, 300.0, 40).map_err(|e| e.to_string()));
+                (r.and_then(|c| pick(&c)), None)
+            }
+            Analysis::Contact => (
+                model
+                    .constants()
+                    .map_err(|e| e.to_string())
+                    .and_then(|k| pick(&k)),
+                None,
+            ),
+            Analysis::Conicity => {
+                let (y_max, step) = GEOMETRY_RANGE_M;
+                let r = DeltaR::of_geometry(model.geometry().as_ref(), y_max, step).map(|t| {
+                    let mut m = serde_json::Map::new();
+                    for a in 1..=7 {
+                        let v = t.equivalent_conicity(a as f64 * 1e-3, ConicityMethod::Integration);
+                        m.insert(
+                            format!("amplitude_{a}mm"),
+                            v.map_or(Value::Null, Value::from),
+                        );
+                    }
+                    Value::Object(m)
+                });
+                (r.and_then(|v| pick(&v)), None)
+            }
+        }
+    }
+}
+
+/// A result whose fields can be picked, behind a reference (the analyses' results differ).
+mod erased {
+    use super::fields::{FieldPath, pick};
+    use serde::Serialize;
+    use serde_json::Value;
+
+    pub trait Pick {
+        fn pick(&self, fields: &[FieldPath]) -> Vec<Option<Value>>;
+    }
+
+    impl<T: Serialize> Pick for T {
+        fn pick(&self, fields: &[FieldPath]) -> Vec<Option<Value>> {
+            pick(self, fields)
+        }
+    }
+}
