@@ -273,81 +273,7 @@ fn table(
         "∞".to_string()
     };
     if let Some(table) = profile_table {
-        let c = &cfg.contact;
-        let mut s = format!(
-            "contact model profiles: wheel {} on rail {}, β = {beta:.5} rad, gauge {} m, \
-             back-to-back {} m, r0 = {} m, yaw {yaw} rad\n\
-             centre: δ0 = {:.5} rad   dΔr/dy/2 = {:.5}   dψ/dy = {:.5} rad/m   R = {radius}\n\
-             (rigid contact with roll, a table over ±{} mm at {} mm, interpolated){}\n\n",
-            c.wheel_profile,
-            c.rail_profile,
-            cfg.track.gauge_m,
-            c.back_to_back_m,
-            cfg.wheelset.rolling_radius_m,
-            k.effective_contact_angle_rad,
-            k.equivalent_conicity,
-            k.roll_coefficient,
-            c.profile_table_y_max_m * 1e3,
-            c.profile_table_step_m * 1e3,
-            if yaw != 0.0 {
-                "\n(yaw to first order only: it moves the contacts longitudinally, X = ∓α(e − r·tan δ); \
-                 radii, angles and roll are those at zero yaw)"
-            } else {
-                ""
-            },
-        );
-        {
-            let jumps: Vec<String> = table
-                .jumps()
-                .iter()
-                .map(|j| {
-                    format!(
-                        "{} wheel at y = {:.4} mm (contact {:.1}→{:.1} mm)",
-                        j.wheel,
-                        0.5 * (j.y_from_m + j.y_to_m) * 1e3,
-                        j.position_from_m * 1e3,
-                        j.position_to_m * 1e3
-                    )
-                })
-                .collect();
-            if !jumps.is_empty() {
-                s.push_str(&format!(
-                    "contact-point jumps (located to 1 µm; the tabulated \
-                     geometry steps there):\n  {}\n\n",
-                    jumps.join("\n  ")
-                ));
-            }
-        }
-        let right: Vec<String> = [
-            c.wheel_profile_right.as_ref().map(|w| format!("wheel {w}")),
-            c.rail_profile_right.as_ref().map(|r| format!("rail {r}")),
-            c.rolling_radius_right_m.map(|r| format!("r0 = {r} m")),
-            cfg.track
-                .rail_inclination_right_rad
-                .map(|b| format!("β = {:.5} rad", b.rad())),
-        ]
-        .into_iter()
-        .flatten()
-        .collect();
-        if table
-            .jumps()
-            .iter()
-            .any(|j| j.y_to_m > -1e-4 - 1e-12 && j.y_from_m < 1e-4 + 1e-12)
-        {
-            if let Some(i) = s.find("centre: ") {
-                let end = s[i..].find('\n').map_or(s.len(), |e| i + e);
-                s.insert_str(
-                    end,
-                    "  (a contact jump within ±0.1 mm of the centre: these slopes span it)",
-                );
-            }
-        }
-        if !right.is_empty() {
-            s.insert_str(
-                s.find('\n').map_or(0, |i| i + 1),
-                &format!("right side differs: {}\n", right.join(", ")),
-            );
-        }
+        let mut s = profile_header(cfg, yaw, k, &radius, table);
         s.push_str(&rows_table(rows));
         return s;
     }
@@ -362,6 +288,93 @@ fn table(
         cfg.wheelset.contact_half_distance_m,
     );
     s.push_str(&rows_table(rows));
+    s
+}
+
+/// The header of a profile table: the pair, the central constants, the jumps, the right side.
+fn profile_header(
+    cfg: &Config,
+    yaw: f64,
+    k: &TwoArcConstants,
+    radius: &str,
+    table: &ContactTable,
+) -> String {
+    let beta = cfg.track.rail_inclination_rad.rad();
+    let c = &cfg.contact;
+    let mut s = format!(
+        "contact model profiles: wheel {} on rail {}, β = {beta:.5} rad, gauge {} m, \
+         back-to-back {} m, r0 = {} m, yaw {yaw} rad\n\
+         centre: δ0 = {:.5} rad   dΔr/dy/2 = {:.5}   dψ/dy = {:.5} rad/m   R = {radius}\n\
+         (rigid contact with roll, a table over ±{} mm at {} mm, interpolated){}\n\n",
+        c.wheel_profile,
+        c.rail_profile,
+        cfg.track.gauge_m,
+        c.back_to_back_m,
+        cfg.wheelset.rolling_radius_m,
+        k.effective_contact_angle_rad,
+        k.equivalent_conicity,
+        k.roll_coefficient,
+        c.profile_table_y_max_m * 1e3,
+        c.profile_table_step_m * 1e3,
+        if yaw != 0.0 {
+            "\n(yaw to first order only: it moves the contacts longitudinally, X = ∓α(e − r·tan δ); \
+             radii, angles and roll are those at zero yaw)"
+        } else {
+            ""
+        },
+    );
+    {
+        let jumps: Vec<String> = table
+            .jumps()
+            .iter()
+            .map(|j| {
+                format!(
+                    "{} wheel at y = {:.4} mm (contact {:.1}→{:.1} mm)",
+                    j.wheel,
+                    0.5 * (j.y_from_m + j.y_to_m) * 1e3,
+                    j.position_from_m * 1e3,
+                    j.position_to_m * 1e3
+                )
+            })
+            .collect();
+        if !jumps.is_empty() {
+            s.push_str(&format!(
+                "contact-point jumps (located to 1 µm; the tabulated \
+                 geometry steps there):\n  {}\n\n",
+                jumps.join("\n  ")
+            ));
+        }
+    }
+    let right: Vec<String> = [
+        c.wheel_profile_right.as_ref().map(|w| format!("wheel {w}")),
+        c.rail_profile_right.as_ref().map(|r| format!("rail {r}")),
+        c.rolling_radius_right_m.map(|r| format!("r0 = {r} m")),
+        cfg.track
+            .rail_inclination_right_rad
+            .map(|b| format!("β = {:.5} rad", b.rad())),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    if table
+        .jumps()
+        .iter()
+        .any(|j| j.y_to_m > -1e-4 - 1e-12 && j.y_from_m < 1e-4 + 1e-12)
+    {
+        if let Some(i) = s.find("centre: ") {
+            let end = s[i..].find('\n').map_or(s.len(), |e| i + e);
+            s.insert_str(
+                end,
+                "  (a contact jump within ±0.1 mm of the centre: these slopes span it)",
+            );
+        }
+    }
+    if !right.is_empty() {
+        s.insert_str(
+            s.find('\n').map_or(0, |i| i + 1),
+            &format!("right side differs: {}\n", right.join(", ")),
+        );
+    }
     s
 }
 

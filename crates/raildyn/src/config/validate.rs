@@ -196,7 +196,6 @@ fn creep_key(e: &crate::creep::CreepError) -> ConfigError {
 
 fn validate_contact(c: &Config) -> Result<(), ConfigError> {
     let k = &c.contact;
-    let w = &c.wheelset;
     let (gamma, radius) = (k.equivalent_conicity, k.wheel_transverse_radius_m);
     match (gamma, radius) {
         (Some(_), Some(_)) | (None, None) => {
@@ -232,6 +231,17 @@ fn validate_contact(c: &Config) -> Result<(), ConfigError> {
             "must lie between 1 m and the track gauge",
         ));
     }
+    validate_profiles(c)?;
+    if k.model == ContactModel::Conical {
+        return Ok(());
+    }
+    validate_two_arc(c)
+}
+
+/// The keys of the profile model: the table's range and step, the linearisation amplitude, the
+/// smoothing, the right side's differences and the profile names.
+fn validate_profiles(c: &Config) -> Result<(), ConfigError> {
+    let k = &c.contact;
     if !(k.profile_table_y_max_m > 0.0 && k.profile_table_y_max_m <= 0.05) {
         return Err(ConfigError::invalid(
             "contact.profile_table_y_max_m",
@@ -321,9 +331,14 @@ fn validate_contact(c: &Config) -> Result<(), ConfigError> {
             ));
         }
     }
-    if k.model == ContactModel::Conical {
-        return Ok(());
-    }
+    Ok(())
+}
+
+/// The two-arc pair: the rail crown, the effective contact angle and the wheel radius.
+fn validate_two_arc(c: &Config) -> Result<(), ConfigError> {
+    let k = &c.contact;
+    let w = &c.wheelset;
+    let radius = k.wheel_transverse_radius_m;
     positive(
         "contact.rail_transverse_radius_m",
         k.rail_transverse_radius_m,

@@ -13,6 +13,8 @@
 pub mod conical;
 pub mod conicity;
 pub mod flange;
+mod profile_gap;
+mod profile_roll;
 pub mod profile_search;
 pub mod profile_table;
 pub mod profile_wheelset;

@@ -1,0 +1,124 @@
+//! Curving and stability: JSON shapes, options and errors.
+
+use super::*;
+
+#[test]
+fn curve_json_has_the_documented_shape() {
+    let o = raildyn(&["curve", "--radius-m", "500", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["converged"], true);
+    assert!(v["iterations"].as_u64().unwrap() > 0);
+    assert!(v["residual"].as_f64().unwrap() < 1e-10);
+    // y0 = e0·r0/(γe·Rc) = 0.75·0.45/(0.2·500) = 3.375 mm, outward (−y in a left-hand curve).
+    assert!((v["pure_rolling_offset_m"].as_f64().unwrap() + 3.375e-3).abs() < 1e-9);
+    let ws = v["wheelsets"].as_array().unwrap();
+    assert_eq!(ws.len(), 2);
+    for w in ws {
+        for k in [
+            "lateral_m",
+            "lateral_rel_pure_rolling_m",
+            "yaw_rad",
+            "angle_of_attack_rad",
+        ] {
+            assert!(w[k].is_number(), "{k}");
+        }
+        assert!(w["flange_contact"].is_boolean());
+        assert_eq!(w["wheels"].as_array().unwrap().len(), 2);
+        let wheel = &w["wheels"][0];
+        for k in ["normal_force_n", "y_over_q", "t_gamma_n"] {
+            assert!(wheel[k].is_number(), "{k}");
+        }
+    }
+    assert!(v["bogie"]["yaw_rad"].is_number() && v["bogie"]["lateral_m"].is_number());
+    // Leading first: the leading wheelset is further outward than the trailing one.
+    assert!(ws[0]["lateral_m"].as_f64() < ws[1]["lateral_m"].as_f64());
+}
+
+#[test]
+fn curve_balanced_and_errors() {
+    let o = raildyn(&["curve", "--balanced", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(v["uncompensated_acceleration_m_s2"].as_f64().unwrap().abs() < 1e-12);
+    assert_eq!(
+        usage_error(&["curve", "--radius-m", "0"]),
+        "error: radius_m = 0: must be finite and non-zero (positive for a left-hand curve)"
+    );
+    let e = usage_error(&["curve", "--radius-m", "300", "--speed-m-s", "200"]);
+    assert!(
+        e.starts_with("error: no equilibrium on the tread: with a_q = 133.333 m/s²"),
+        "{e}"
+    );
+    let o = raildyn(&["curve", "--format", "csv"]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o).lines().count(), 5);
+}
+
+#[test]
+fn stability_json_has_the_documented_shape() {
+    let o = raildyn(&["stability", "--model", "free-wheelset", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["model"], "free-wheelset");
+    // The paper's defaults (W = 17 000 kg, γe = 0.2, β = 0): 18.90 m/s (docs/VALIDATION.md).
+    assert!((v["critical_speed_m_s"].as_f64().unwrap() - 18.895).abs() < 0.01);
+    assert!(v["hunting_frequency_hz"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["stable_throughout"], false);
+    let ev = v["eigenvalues"].as_array().unwrap();
+    assert_eq!(ev.len(), 4);
+    assert_eq!(ev[0].as_array().unwrap().len(), 2);
+    let o = raildyn(&[
+        "stability",
+        "--model",
+        "bogie",
+        "--format",
+        "json",
+        "--speed-m-s",
+        "30",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 12);
+    assert!(
+        v["modes"][0]["shape"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|c| c["dof"] == "bogie yaw")
+    );
+    // A wheelset without load, Hertz coefficients: no contact ellipse → a clear error.
+    let e = usage_error(&["--set", "wheelset.load_kg=0", "stability"]);
+    assert!(e.contains("normal_load_n = 0"), "{e}");
+}
+
+#[test]
+fn stability_root_locus_and_errors() {
+    let o = raildyn(&[
+        "stability",
+        "--root-locus",
+        "5",
+        "--speed-min-m-s",
+        "1",
+        "--speed-max-m-s",
+        "100",
+    ]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o).lines().count(), 1 + 5 * 4);
+    assert_eq!(
+        usage_error(&["stability", "--speed-min-m-s", "0"]),
+        "error: speed_min_m_s = 0: must be positive and finite"
+    );
+    assert_eq!(
+        usage_error(&[
+            "stability",
+            "--speed-min-m-s",
+            "50",
+            "--speed-max-m-s",
+            "10"
+        ]),
+        "error: speed_max_m_s = 10: must be finite and above speed_min_m_s"
+    );
+    let o = raildyn(&["stability", "--model", "vehicle", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 34);
+}

@@ -1,0 +1,202 @@
+//! Real profiles on the command line.
+
+use super::*;
+
+#[test]
+fn profile_show_builtin_files_and_errors() {
+    let o = raildyn(&[
+        "profile", "show", "s1002", "--format", "json", "--every", "100",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let pts = v["points"].as_array().unwrap();
+    // S1002, profiles.md: F(−70) = 9.51926 mm at the flange back (z = −F).
+    assert!((pts[0]["z_m"].as_f64().unwrap() + 9.51926e-3).abs() < 1e-7);
+    let dir = temp_dir("profile");
+    let f = dir.join("p.txt");
+    std::fs::write(&f, "y z\n0 0\n1 1\n2 nan\n3 1\n").unwrap();
+    let e = usage_error(&["profile", "show", f.to_str().unwrap()]);
+    assert!(
+        e.ends_with("p.txt: line 4: a coordinate is not finite"),
+        "{e}"
+    );
+    let s = dir.join("rail.svg");
+    assert!(
+        raildyn(&[
+            "profile",
+            "show",
+            "60e1",
+            "--inclination",
+            "1:20",
+            "--svg",
+            s.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    assert!(std::fs::read_to_string(&s).unwrap().contains("<svg"));
+    assert!(
+        usage_error(&["profile", "show", "60e1", "--inclination", "2:40"])
+            .contains("--inclination 2:40")
+    );
+}
+
+#[test]
+fn contact_on_profiles_finds_the_flange_and_names_bad_files() {
+    // S1002 on 60E1 at 1:40, gauge 1435, back-to-back 1360 (the config defaults).
+    let o = raildyn(&[
+        "contact",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "track.rail_inclination_rad=\"1:40\"",
+        "--y-max-mm",
+        "8",
+        "--y-step-mm",
+        "1",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["model"], "profiles");
+    let rows = v["rows"].as_array().unwrap();
+    let at = |i: usize, k: &str| rows[i][k].as_f64().unwrap();
+    // Δr is odd in y for a symmetric pair, to the contact search's tolerance (the touch point
+    // is located to ~1e-12 m by Newton on the gap's slope; 0.1 µm here).
+    assert!(at(8, "delta_r_m").abs() < 1e-7);
+    assert!((at(1, "delta_r_m") + at(15, "delta_r_m")).abs() < 1e-7);
+    // At y = 8 mm the left wheel runs on its flange: S1002's steepest part, section E, has slope
+    // BE = 2.747477 (profiles.md; atan = 1.2217 rad = 70°), plus a roll of a few mrad.
+    let flange = rows[16]["left"]["contact_angle_rad"].as_f64().unwrap();
+    assert!(flange > 0.9 && flange < 1.2217 + 0.02, "{flange}");
+    let tread = rows[9]["left"]["contact_angle_rad"].as_f64().unwrap();
+    assert!(tread < 0.2, "{tread}");
+
+    // The CSV is computed at each shift, with positions, curvatures and two-point flags.
+    let o = raildyn(&[
+        "contact",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "track.rail_inclination_rad=\"1:40\"",
+        "--y-max-mm",
+        "0",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(head.len(), 22);
+    assert_eq!(head[21], "right_two_point");
+    let col = |name: &str| {
+        let i = head.iter().position(|h| *h == name).unwrap();
+        row[i].parse::<f64>().unwrap()
+    };
+    // Centred, the contact lies on 60E1's crown arc R1 = 300 mm (profiles.md).
+    assert!((col("left_rail_lateral_curvature_per_m") - 1.0 / 0.3).abs() < 1e-3);
+    let e = usage_error(&[
+        "contact",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "contact.wheel_profile=\"/nonexistent/w.prw\"",
+    ]);
+    assert!(
+        e.contains("contact.wheel_profile") && e.contains("/nonexistent/w.prw"),
+        "{e}"
+    );
+    let dir = temp_dir("profiles-contact");
+    let f = dir.join("rail.txt");
+    std::fs::write(&f, "y z\n0 0\n1 -1\n2 x\n").unwrap();
+    let set = format!("contact.rail_profile=\"{}\"", f.display());
+    let e = usage_error(&["contact", "--set", "contact.model=profiles", "--set", &set]);
+    assert!(
+        e.contains("contact.rail_profile") && e.contains("rail.txt:4: expected two numbers"),
+        "{e}"
+    );
+}
+
+#[test]
+fn stability_and_curving_run_on_profiles() {
+    // Stability: the harmonic linearisation at 3 mm is used and reported.
+    let o = raildyn(&[
+        "stability",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "track.rail_inclination_rad=\"1:40\"",
+        "--model",
+        "bogie",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["linearisation"]["amplitude_m"].as_f64(), Some(0.003));
+    let g = v["linearisation"]["equivalent_conicity"].as_f64().unwrap();
+    // 0.178567, checked against EN 15302 Annex C on the table's Δr (0.178555) in
+    // tests/stability.rs of the library.
+    assert!((g - 0.1786).abs() < 1e-3, "{g}");
+    assert!(v["critical_speed_m_s"].as_f64().unwrap() > 10.0);
+    // Curving where a wheelset would need two-point contact: one line naming the jump.
+    let o = raildyn(&[
+        "curve",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "track.rail_inclination_rad=\"1:40\"",
+        "--set",
+        "track.curve_radius_m=2000",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("jump at y = -0.226 mm") && e.contains("two-point contact"),
+        "{e}"
+    );
+    assert_eq!(e.lines().count(), 1, "{e}");
+    // And where the equilibrium lies between jumps, a result.
+    let o = raildyn(&[
+        "curve",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "track.rail_inclination_rad=\"1:inf\"",
+        "--set",
+        "track.curve_radius_m=2000",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // An amplitude outside the table is refused naming the key.
+    let o = raildyn(&[
+        "stability",
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "contact.linearisation_amplitude_m=0.012",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("contact.linearisation_amplitude_m"));
+}
+
+#[test]
+fn profile_contact_with_yaw_says_it_is_first_order() {
+    // The profile search has no yaw: the CSV (computed per shift) refuses it, the table says
+    // what the yaw does in it.
+    let base = [
+        "contact",
+        "--set",
+        "contact.model=profiles",
+        "--yaw-rad",
+        "0.005",
+    ];
+    let o = raildyn(&[&base[..], &["--format", "csv"]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no yaw"), "{}", stderr(&o));
+    let o = raildyn(&[&base[..], &["--y-max-mm", "1"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("yaw to first order only"));
+}

@@ -1,0 +1,266 @@
+//! Sweeps (shards, failed cases, threads), the report and conicity.
+
+use super::*;
+
+#[test]
+fn sweep_shards_merge_to_the_unsharded_run_byte_for_byte() {
+    let dir = temp_dir("sweep");
+    let grid = [
+        "--param",
+        "track.curve_radius_m=300:1500:100",
+        "--param",
+        "primary.longitudinal_stiffness_n_m=1e6,5e6,2e7",
+    ];
+    let full = dir.join("full.csv");
+    let mut args = vec!["sweep", "--quiet", "--out", full.to_str().unwrap()];
+    args.extend_from_slice(&grid);
+    assert!(raildyn(&args).status.success());
+    let mut shards = Vec::new();
+    for k in ["2/3", "0/3", "1/3"] {
+        let p = dir.join(format!("s{}.csv", &k[..1]));
+        let mut a = vec![
+            "sweep",
+            "--quiet",
+            "--shard",
+            k,
+            "--threads",
+            "1",
+            "--out",
+            p.to_str().unwrap(),
+        ];
+        a.extend_from_slice(&grid);
+        assert!(raildyn(&a).status.success());
+        shards.push(p);
+    }
+    let merged = dir.join("merged.csv");
+    let mut m = vec!["sweep", "merge", "--out", merged.to_str().unwrap()];
+    m.extend(shards.iter().map(|p| p.to_str().unwrap()));
+    assert!(raildyn(&m).status.success());
+    let (a, b) = (
+        std::fs::read(&full).unwrap(),
+        std::fs::read(&merged).unwrap(),
+    );
+    assert_eq!(a, b);
+    let text = String::from_utf8(a).unwrap();
+    assert_eq!(text.lines().count(), 1 + 13 * 3);
+    assert!(text.starts_with("case,track.curve_radius_m,primary.longitudinal_stiffness_n_m,"));
+}
+
+#[test]
+fn sweep_keeps_failed_cases_as_rows_and_checks_its_arguments() {
+    let o = raildyn(&[
+        "sweep",
+        "--param",
+        "track.curve_radius_m=0,500",
+        "--output",
+        "wheelsets.0.lateral_m",
+    ]);
+    assert!(o.status.success());
+    let text = stdout(&o);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "case,track.curve_radius_m,wheelsets.0.lateral_m,error"
+    );
+    assert!(
+        lines[1].starts_with(
+            "0,0,,\"--set track.curve_radius_m=0: track.curve_radius_m = 0: must be non-zero"
+        ),
+        "{}",
+        lines[1]
+    );
+    assert!(lines[2].starts_with("1,500,-0.0061"), "{}", lines[2]);
+    assert!(lines[2].ends_with(','));
+    assert_eq!(
+        usage_error(&[
+            "sweep",
+            "--param",
+            "track.curve_radius_m=500",
+            "--output",
+            "nosuch"
+        ]),
+        "error: --output nosuch: no such field in the curve result"
+    );
+    assert_eq!(
+        usage_error(&["sweep", "--param", "track.curve_radius_m=1:2:0"]),
+        "error: --param track.curve_radius_m=1:2:0: the step must be non-zero and lead from start to stop"
+    );
+    assert_eq!(
+        usage_error(&["sweep", "--shard", "3/3"]),
+        "error: --shard 3/3: expected k/n with 0 ≤ k < n, e.g. 0/4"
+    );
+    // Threads do not change a single byte.
+    let a = raildyn(&[
+        "sweep",
+        "--param",
+        "contact.equivalent_conicity=0.1:0.4:0.05",
+        "--threads",
+        "1",
+    ]);
+    let b = raildyn(&[
+        "sweep",
+        "--param",
+        "contact.equivalent_conicity=0.1:0.4:0.05",
+        "--threads",
+        "2",
+    ]);
+    assert_eq!(a.stdout, b.stdout);
+}
+
+/// Every opening tag closed in order (void and self-closed tags aside): the page parses.
+fn html_is_balanced(text: &str) -> Result<(), String> {
+    let void = ["meta", "br", "hr", "img", "link", "input", "!DOCTYPE"];
+    let mut stack: Vec<String> = Vec::new();
+    let mut rest = text;
+    while let Some(open) = rest.find('<') {
+        rest = &rest[open + 1..];
+        let close = rest.find('>').ok_or("unclosed tag")?;
+        let tag = &rest[..close];
+        rest = &rest[close + 1..];
+        if tag.ends_with('/') || tag.starts_with('!') {
+            continue;
+        }
+        let name: String = tag
+            .trim_start_matches('/')
+            .chars()
+            .take_while(|c| c.is_alphanumeric())
+            .collect();
+        if void.contains(&name.as_str()) {
+            continue;
+        }
+        if tag.starts_with('/') {
+            match stack.pop() {
+                Some(top) if top == name => {}
+                other => return Err(format!("</{name}> closes {other:?}")),
+            }
+        } else {
+            stack.push(name);
+        }
+    }
+    if stack.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("unclosed: {stack:?}"))
+    }
+}
+
+#[test]
+fn report_writes_every_file_with_consistent_verdicts() {
+    let dir = temp_dir("report");
+    let o = raildyn(&["report", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary = stdout(&o);
+    assert!(summary.lines().count() < 25, "one screen: {summary}");
+    for f in ["index.html", "report.md", "contact.csv", "table1.csv"] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+    // Figure data: series × points per figure (6 β × 29 radii, 6 × 31 Kx, 6 × 31 γe, …).
+    let rows = |f: &str| {
+        std::fs::read_to_string(dir.join(f))
+            .unwrap()
+            .lines()
+            .count()
+            - 1
+    };
+    for (fig, n) in [
+        ("fig5", 2 * 6 * 29),
+        ("fig6", 6 * 31),
+        ("fig7", 6 * 31),
+        ("fig8", 6 * 31),
+        ("fig9", 2 * 6 * 29),
+        ("fig10", 5 * 61),
+        ("fig11", 5 * 61),
+        ("locus", 2 * 40),
+        ("profiles", 2 * 201),
+    ] {
+        assert!(dir.join(format!("{fig}.svg")).exists(), "{fig}.svg");
+        let png = std::fs::read(dir.join(format!("{fig}.png"))).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{fig}.png is a PNG");
+        assert_eq!(rows(&format!("{fig}.csv")), n, "{fig}");
+    }
+    assert_eq!(rows("table1.csv"), 5);
+    // The measured-profile section: tan γe at 3 mm for the three inclinations, with numbers.
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    for name in ["| 1:20 | 0.", "| 1:40 | 0.", "| 1:∞ | 0."] {
+        assert!(md.contains(name), "{name} missing from report.md");
+    }
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    html_is_balanced(&html).unwrap();
+    // Only local files that exist are referenced.
+    for part in html.split("href=\"").skip(1) {
+        let target = &part[..part.find('"').unwrap()];
+        assert!(
+            dir.join(target).exists(),
+            "index.html links to missing {target}"
+        );
+    }
+    // The verdicts are those the curving and stability tests assert (tests/curving.rs,
+    // tests/stability.rs).
+    for (fig, verdict) in [
+        ("Fig. 5 ", "holds"),
+        ("Fig. 6 ", "holds"),
+        ("Fig. 7 ", "holds"),
+        ("Fig. 5–7", "contradicted"),
+        ("Fig. 8–9", "holds for α12 only"),
+        ("Fig. 10–11", "holds"),
+        ("Fig. Table 1", "contradicted"),
+    ] {
+        assert!(
+            summary
+                .lines()
+                .any(|l| l.trim_start().starts_with(fig.trim_end()) && l.contains(verdict)),
+            "{fig} {verdict}: {summary}"
+        );
+    }
+    // Rerunning into the same folder replaces the files and leaves no temporary ones.
+    assert!(
+        raildyn(&["report", "--out", dir.to_str().unwrap()])
+            .status
+            .success()
+    );
+    assert!(
+        std::fs::read_dir(&dir).unwrap().all(|e| !e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .ends_with(".tmp"))
+    );
+}
+
+#[test]
+fn conicity_from_a_file_and_from_the_geometry() {
+    let dir = temp_dir("conicity");
+    // Δr = 2·0.15·y (mm): tan γe = 0.15 at every amplitude it covers (Klingel).
+    let mut table = String::from("y_mm,delta_r_mm\n# a cone\n");
+    for i in -50..=50 {
+        let y = i as f64 * 0.1;
+        table.push_str(&format!("{y},{}\n", 0.3 * y));
+    }
+    let f = dir.join("dr.csv");
+    std::fs::write(&f, table).unwrap();
+    let o = raildyn(&[
+        "conicity",
+        "--delta-r",
+        f.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 41); // 1.0 … 5.0 mm covered
+    for r in rows {
+        assert!((r["equivalent_conicity"].as_f64().unwrap() - 0.15).abs() < 1e-6);
+        assert!(r["amplitude_m"].is_number());
+    }
+    assert_eq!(v["not_covered_m"].as_array().unwrap().len(), 25); // 5.1 … 7.5 mm left out
+    // The paper's two-arc geometry: γe = 0.2 at small amplitude.
+    let o = raildyn(&["conicity", "--amplitudes-mm", "1:1:1", "--format", "csv"]);
+    let line = stdout(&o).lines().nth(1).unwrap().to_string();
+    let g: f64 = line.split(',').nth(1).unwrap().parse().unwrap();
+    assert!((g - 0.2).abs() < 1e-4, "{line}");
+    std::fs::write(&f, "y,dr\n0,0\n1,1\nx,2\n").unwrap();
+    let e = usage_error(&["conicity", "--delta-r", f.to_str().unwrap()]);
+    assert!(e.ends_with("dr.csv:4: expected two numbers y, Δr"), "{e}");
+}
