@@ -1,6 +1,6 @@
 //! Configuration: layering, unit conversion and every validation rule with its exact message.
 
-use raildyn::config::{Config, ConfigError, ContactModel, Location, load};
+use raildyn::config::{Config, ConfigError, ContactModel, Location, Param, ParamValue, load};
 
 fn file(text: &str) -> Result<Config, ConfigError> {
     load(Some(text), &[])
@@ -369,4 +369,63 @@ fn a_profile_config_file_needs_no_conicity() {
     // Other models still need exactly one of the pair.
     let e = raildyn::config::load(Some("[contact]\nmodel = \"two-arc-exact\"\n"), &[]).unwrap_err();
     assert!(e.to_string().contains("exactly one of"), "{e}");
+}
+
+/// A pool of values for every key: valid ones and ones that break a rule or the type.
+fn values_for(p: Param) -> Vec<ParamValue> {
+    let mut v: Vec<ParamValue> = [-1.0, 0.0, 0.003, 0.5, 1.0, 48.0, 1e6, 2e11]
+        .into_iter()
+        .map(ParamValue::Number)
+        .collect();
+    v.extend([true, false].map(ParamValue::Bool));
+    for t in [
+        "1:40", "profiles", "conical", "fastsim", "given", "elliptic", "contact", "s1002", "",
+        "nonsense",
+    ] {
+        v.push(ParamValue::Text(t.into()));
+    }
+    let _ = p;
+    v
+}
+
+/// The text of a value as `--set` takes it (a whole number as an integer, as a user writes it).
+fn text(v: &ParamValue) -> String {
+    match v {
+        ParamValue::Number(x) if x.fract() == 0.0 => format!("{}", *x as i64),
+        ParamValue::Number(x) => format!("{x:?}"),
+        ParamValue::Bool(b) => b.to_string(),
+        ParamValue::Text(t) => format!("{t:?}"),
+    }
+}
+
+/// `Config::with` validates exactly as loading does: for every key and a pool of values (valid,
+/// breaking a rule, of the wrong type), the typed change and `--set key=value` both succeed with
+/// the same config, or both fail with the same message.
+/// Checked against the loader itself, not against a stored output.
+#[test]
+fn config_with_validates_exactly_as_loading_does() {
+    let base = Config::default();
+    let mut checked = 0;
+    for &p in Param::ALL {
+        for v in values_for(p) {
+            let typed = base.with(p, v.clone());
+            let arg = format!("{}={}", p.key(), text(&v));
+            let loaded = load(None, &[arg.clone()]);
+            match (&typed, &loaded) {
+                (Ok(a), Ok(b)) => assert_eq!(a, b, "{arg}"),
+                (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{arg}"),
+                _ => panic!("{arg}: with {typed:?}, load {loaded:?}"),
+            }
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, Param::ALL.len() * 20);
+    // Several changes validated once: the first broken rule of the whole, as for a file.
+    let e = base
+        .with_all([
+            (Param::TrackCurveRadiusM, 0.0),
+            (Param::WheelsetMassKg, -1.0),
+        ])
+        .unwrap_err();
+    assert_eq!(e.to_string(), "wheelset.mass_kg = -1: must be positive");
 }

@@ -266,3 +266,34 @@ impl GeometryCache {
 
 // Keys hold only validated, finite numbers: equality is an equivalence.
 impl Eq for GeometryKey {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Param;
+
+    /// One profile table for configs that differ in what the geometry does not depend on, one
+    /// per rail inclination.
+    #[test]
+    fn a_profile_table_is_built_once_per_geometry() {
+        let base = Config::default()
+            .with(Param::ContactModel, "profiles")
+            .unwrap();
+        let cache = GeometryCache::new();
+        let a = cache.geometry(&base).unwrap();
+        let b = cache
+            .geometry(&base.with(Param::TrackCurveRadiusM, 500.0).unwrap())
+            .unwrap();
+        let c = cache
+            .geometry(&base.with(Param::TrackRailInclinationRad, "1:40").unwrap())
+            .unwrap();
+        assert!(Arc::ptr_eq(&a, &b));
+        assert!(!Arc::ptr_eq(&a, &c));
+        // The analytic geometries are built for each request.
+        let d = Config::default();
+        assert!(!Arc::ptr_eq(
+            &cache.geometry(&d).unwrap(),
+            &cache.geometry(&d).unwrap()
+        ));
+    }
+}

@@ -437,3 +437,40 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
         profiles,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thousands_are_grouped() {
+        assert_eq!(grouped(17_000.0), "17 000");
+        assert_eq!(grouped(1_234_567.0), "1 234 567");
+        assert_eq!(grouped(950.0), "950");
+        assert_eq!(grouped(0.0), "0");
+    }
+
+    /// The labels come from the configuration the study ran on: at W = 10 000 kg Figure 11 and
+    /// the loaded column of Table 1 are at that load (the paper's 17 000 kg is its default).
+    #[test]
+    fn the_study_is_labelled_by_its_configuration() {
+        let cfg = Config::default()
+            .with(Param::WheelsetLoadKg, 10_000.0)
+            .unwrap();
+        let s = paper_study(&cfg).unwrap();
+        assert!(!s.on_defaults);
+        let fig11 = s.figures.iter().find(|f| f.id == "fig11").unwrap();
+        assert_eq!(
+            fig11.title,
+            "Figure 11: free wheelset Vc versus β (W = 10 000 kg)"
+        );
+        assert_eq!(s.figures.len(), 9);
+        assert_eq!(s.verdicts.len(), 8);
+        assert_eq!(s.table1.len(), 5);
+        assert_eq!(s.config.wheelset.load_kg, 10_000.0);
+        // The free wheelset at W = 10 000 kg (14.47 m/s, `raildyn --set wheelset.load_kg=10000
+        // report`; 18.89 m/s at 17 000 kg): raildyn's own earlier output.
+        let vc = s.free_wheelset.critical_speed_m_s.unwrap();
+        assert!((vc - 14.47).abs() < 0.005, "{vc}");
+    }
+}

@@ -331,3 +331,105 @@ mod erased {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Param;
+
+    fn sweep(specs: &[&str], analysis: Analysis) -> Sweep {
+        let grid = Grid {
+            parameters: specs.iter().map(|s| parse_parameter(s).unwrap()).collect(),
+        };
+        let fields: Vec<String> = analysis
+            .default_fields()
+            .iter()
+            .map(|s| s.to_string())
+            .chain(["wheelsets.0.lateral_m".to_string()])
+            .collect();
+        Sweep::new(Config::default(), grid, analysis, &fields).unwrap()
+    }
+
+    /// The rows do not depend on how the cases are split: one pass, stretches that cut warm-start
+    /// chains (as shards do), and rayon on one and on two threads give the same values, bit for
+    /// bit.
+    #[test]
+    fn rows_are_the_same_however_the_cases_are_split() {
+        let s = sweep(
+            &[
+                "contact.equivalent_conicity=0.1,0.2",
+                "track.curve_radius_m=300:10000:100",
+            ],
+            Analysis::Curve,
+        );
+        assert_eq!(s.len(), 196);
+        let whole = s.rows(0..s.len());
+        let mut pieces = Vec::new();
+        for r in [0..13, 13..70, 70..71, 71..196] {
+            pieces.extend(s.rows(r));
+        }
+        assert_eq!(whole, pieces);
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let par = pool.install(|| s.rows_parallel(0..s.len(), &|_| {}));
+            assert_eq!(whole, par, "{threads} threads");
+        }
+    }
+
+    /// A warm-started case lands on the cold solve of its config: the same equilibrium to the
+    /// solver's tolerance (1e-11 scaled residual; measured ≤ 1.2e-13 m apart here).
+    #[test]
+    fn warm_starts_land_on_the_cold_solution() {
+        let s = sweep(&["track.curve_radius_m=300:2000:50"], Analysis::Curve);
+        for row in s.rows(0..s.len()) {
+            let cfg = s.config(row.case).unwrap();
+            let m = Model::new(cfg).unwrap();
+            let cold = curving::solve(&m.bogie().unwrap(), &m.curve_case(), None).unwrap();
+            let y = row.outcome.unwrap()[5].as_ref().unwrap().as_f64().unwrap();
+            assert!(
+                (y - cold.wheelsets[0].lateral_m).abs() < 1e-12,
+                "case {}",
+                row.case
+            );
+        }
+    }
+
+    /// Validation errors name the swept key and value as a `--set` would; other analyses run.
+    #[test]
+    fn failed_cases_name_their_key_and_other_analyses_run() {
+        let s = sweep(&["wheelset.mass_kg=-1,1500"], Analysis::Curve);
+        let rows = s.rows(0..2);
+        assert_eq!(
+            rows[0].outcome.as_ref().unwrap_err(),
+            "--set wheelset.mass_kg=-1: wheelset.mass_kg = -1: must be positive"
+        );
+        assert!(rows[1].outcome.is_ok());
+        let s = sweep(&["track.gauge_mm=1435,-1"], Analysis::Contact);
+        assert_eq!(
+            s.rows(1..2)[0].outcome.as_ref().unwrap_err(),
+            "--set track.gauge_mm=-1: track.gauge_mm = -0.001: must be positive"
+        );
+        for a in [
+            Analysis::Stability(StabilityModel::FreeWheelset),
+            Analysis::Conicity,
+        ] {
+            let s = sweep(&["contact.equivalent_conicity=0.2"], a);
+            let v = s.rows(0..1).remove(0).outcome.unwrap();
+            assert!(v[0].as_ref().unwrap().is_number(), "{a:?}: {v:?}");
+        }
+        // The typed change is what a loaded `--set` gives.
+        assert_eq!(
+            s_config(&["contact.equivalent_conicity=0.3"]),
+            Config::default()
+                .with(Param::ContactEquivalentConicity, 0.3)
+                .unwrap()
+        );
+    }
+
+    fn s_config(specs: &[&str]) -> Config {
+        sweep(specs, Analysis::Contact).config(0).unwrap()
+    }
+}
