@@ -410,7 +410,7 @@ fn config_with_validates_exactly_as_loading_does() {
         for v in values_for(p) {
             let typed = base.with(p, v.clone());
             let arg = format!("{}={}", p.key(), text(&v));
-            let loaded = load(None, &[arg.clone()]);
+            let loaded = load(None, std::slice::from_ref(&arg));
             match (&typed, &loaded) {
                 (Ok(a), Ok(b)) => assert_eq!(a, b, "{arg}"),
                 (Err(a), Err(b)) => assert_eq!(a.to_string(), b.to_string(), "{arg}"),
