@@ -190,38 +190,54 @@ fn parse_shard(s: &str) -> anyhow::Result<(u64, u64)> {
     Ok((k, n))
 }
 
-fn csv_field(s: &str) -> String {
+/// Appends `s` as a CSV field (quoted where it holds a comma, a quote or a newline).
+fn push_field(line: &mut String, s: &str) {
     if s.contains([',', '"', '\n']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
+        line.push('"');
+        line.push_str(&s.replace('"', "\"\""));
+        line.push('"');
     } else {
-        s.to_string()
+        line.push_str(s);
     }
 }
 
 /// One CSV line: the case, its values as written, the fields (numbers as JSON prints them) and
 /// the error.
 fn line(sweep: &Sweep, r: &Row, n_fields: usize) -> String {
-    let mut cells: Vec<String> = vec![r.case.to_string()];
-    cells.extend(sweep.grid().case(r.case).iter().map(|v| csv_field(v)));
+    use std::fmt::Write as _;
+    let mut line = String::with_capacity(160);
+    let _ = write!(line, "{}", r.case);
+    let grid = sweep.grid();
+    for (p, i) in grid.parameters.iter().zip(grid.indexes(r.case)) {
+        line.push(',');
+        push_field(&mut line, &p.values[i]);
+    }
     match &r.outcome {
         Ok(values) => {
             for v in values {
-                cells.push(match v {
-                    Some(serde_json::Value::Number(x)) => x.to_string(),
-                    Some(serde_json::Value::String(s)) => csv_field(s),
-                    Some(serde_json::Value::Bool(b)) => b.to_string(),
-                    Some(serde_json::Value::Null) | None => String::new(),
-                    Some(other) => csv_field(&other.to_string()),
-                });
+                line.push(',');
+                match v {
+                    Some(serde_json::Value::Number(x)) => {
+                        let _ = write!(line, "{x}");
+                    }
+                    Some(serde_json::Value::String(s)) => push_field(&mut line, s),
+                    Some(serde_json::Value::Bool(b)) => {
+                        line.push_str(if *b { "true" } else { "false" })
+                    }
+                    Some(serde_json::Value::Null) | None => {}
+                    Some(other) => push_field(&mut line, &other.to_string()),
+                }
             }
-            cells.push(String::new());
+            line.push(',');
         }
         Err(e) => {
-            cells.extend((0..n_fields).map(|_| String::new()));
-            cells.push(csv_field(e));
+            for _ in 0..n_fields {
+                line.push(',');
+            }
+            line.push(',');
+            push_field(&mut line, e);
         }
     }
-    let mut line = cells.join(",");
     line.push('\n');
     line
 }

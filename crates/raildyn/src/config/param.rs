@@ -345,27 +345,50 @@ impl Assignment {
         if raw.is_empty() {
             return Err(refuse("the value is empty"));
         }
-        let value = format!("v = {raw}")
-            .parse::<toml::Table>()
-            .ok()
-            .and_then(|mut t| t.remove("v"))
-            .unwrap_or_else(|| Value::String(raw.to_string()));
-        Self::new(key, value).map_err(|mut e| {
+        Self::new(key, Self::value_of(raw)).map_err(|mut e| {
             e.set_location(Location::Override(arg.to_string()));
             e
         })
     }
 
+    /// The TOML value of `raw` as `--set` reads it: a number, a boolean, a quoted string, an
+    /// array…, or else (a bare word) the text itself.
+    pub fn value_of(raw: &str) -> Value {
+        plain_number(raw).unwrap_or_else(|| {
+            format!("v = {raw}")
+                .parse::<toml::Table>()
+                .ok()
+                .and_then(|mut t| t.remove("v"))
+                .unwrap_or_else(|| Value::String(raw.to_string()))
+        })
+    }
+
+    /// The parameter of `key` as written and the unit it was written in (`…_mm` for the length
+    /// `…_m`).
+    pub fn resolve(key: &str) -> Result<(Param, Unit), ConfigError> {
+        match key.strip_suffix("_mm") {
+            Some(stem) if !key.ends_with("_n_mm") => {
+                Ok((format!("{stem}_m").parse::<Param>()?, Unit::Millimetre))
+            }
+            _ => Ok((key.parse::<Param>()?, Unit::Si)),
+        }
+    }
+
     /// The assignment of `value` to `key` as written (`…_mm` converted); the value's type is
     /// checked against the key's.
     pub fn new(key: &str, value: Value) -> Result<Assignment, ConfigError> {
-        let (param, unit) = match key.strip_suffix("_mm") {
-            Some(stem) if !key.ends_with("_n_mm") => {
-                let si = format!("{stem}_m");
-                (si.parse::<Param>()?, Unit::Millimetre)
-            }
-            _ => (key.parse::<Param>()?, Unit::Si),
-        };
+        let (param, unit) = Self::resolve(key)?;
+        Self::typed(param, key, unit, value)
+    }
+
+    /// The assignment of `value`, written in `unit` under `key`, to `param` (what
+    /// [`Assignment::resolve`] gave for `key`); the value's type is checked against the key's.
+    pub fn typed(
+        param: Param,
+        key: &str,
+        unit: Unit,
+        value: Value,
+    ) -> Result<Assignment, ConfigError> {
         let value = match (unit, value) {
             (Unit::Si, v) => v,
             (Unit::Millimetre, Value::Float(x)) => Value::Float(x / 1000.0),
@@ -385,7 +408,10 @@ impl Assignment {
             value,
         };
         // Type-check on a scratch config: the value must fit the key.
-        a.apply(&mut Config::default())?;
+        thread_local! {
+            static SCRATCH: std::cell::RefCell<Config> = std::cell::RefCell::new(Config::default());
+        }
+        SCRATCH.with(|c| a.apply(&mut c.borrow_mut()))?;
         Ok(a)
     }
 
@@ -393,6 +419,53 @@ impl Assignment {
     /// type is refused, naming the key as written.
     pub fn apply(&self, config: &mut Config) -> Result<(), ConfigError> {
         store(config, self.param, self.value.clone(), &self.key)
+    }
+}
+
+/// A number in the plain form that TOML and Rust read alike — an optional minus, digits without
+/// a leading zero, an optional fraction and exponent — as TOML types it (an integer without
+/// fraction and exponent, else a float); `None` for anything else, which goes to the TOML parser.
+/// Sweeps parse a value per grid point; this skips building a TOML document for each.
+fn plain_number(raw: &str) -> Option<Value> {
+    let b = raw.as_bytes();
+    let mut i = usize::from(b.first() == Some(&b'-'));
+    let digits = |i: &mut usize| {
+        let start = *i;
+        while *i < b.len() && b[*i].is_ascii_digit() {
+            *i += 1;
+        }
+        *i - start
+    };
+    let lead = i;
+    let n = digits(&mut i);
+    if n == 0 || (n > 1 && b[lead] == b'0') {
+        return None;
+    }
+    let mut float = false;
+    if i < b.len() && b[i] == b'.' {
+        i += 1;
+        if digits(&mut i) == 0 {
+            return None;
+        }
+        float = true;
+    }
+    if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
+        i += 1;
+        if i < b.len() && (b[i] == b'+' || b[i] == b'-') {
+            i += 1;
+        }
+        if digits(&mut i) == 0 {
+            return None;
+        }
+        float = true;
+    }
+    if i != b.len() {
+        return None;
+    }
+    if float {
+        raw.parse::<f64>().ok().map(Value::Float)
+    } else {
+        raw.parse::<i64>().ok().map(Value::Integer)
     }
 }
 
@@ -491,6 +564,35 @@ mod tests {
         }
         let unset = Param::ALL.iter().filter(|p| p.get(&c).is_none()).count();
         assert_eq!(n + unset, Param::ALL.len());
+    }
+
+    /// The fast path reads numbers as the TOML parser does (checked against it).
+    #[test]
+    fn plain_numbers_are_read_as_toml_reads_them() {
+        for raw in [
+            "0",
+            "-0",
+            "200",
+            "-1",
+            "1.5",
+            "0.003",
+            "1e5",
+            "-2.5E-3",
+            "1e+7",
+            "12345678901234",
+        ] {
+            let toml: Value = format!("v = {raw}")
+                .parse::<toml::Table>()
+                .unwrap()
+                .remove("v")
+                .unwrap();
+            assert_eq!(plain_number(raw), Some(toml), "{raw}");
+        }
+        for raw in [
+            "007", ".5", "5.", "1e", "1_000", "+1", "inf", "nan", "1:40", "abc", "",
+        ] {
+            assert_eq!(plain_number(raw), None, "{raw}");
+        }
     }
 
     #[test]

@@ -6,25 +6,61 @@
 use serde::ser::{self, Impossible, Serialize};
 use serde_json::Value;
 
-/// A dotted field path split into its segments (`wheelsets.0.lateral_m`).
+/// A dotted field path split into its segments (`wheelsets.0.lateral_m`), each with the index it
+/// spells if it is one.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct FieldPath(Vec<String>);
+pub struct FieldPath(Vec<(String, Option<usize>)>);
 
 impl FieldPath {
     /// Splits a dotted path; `None` for an empty path or segment.
     pub fn parse(path: &str) -> Option<Self> {
-        let parts: Vec<String> = path.split('.').map(str::to_string).collect();
-        (!parts.iter().any(String::is_empty)).then_some(Self(parts))
+        let parts: Vec<(String, Option<usize>)> = path
+            .split('.')
+            .map(|s| {
+                let index = (!s.starts_with('+')).then(|| s.parse().ok()).flatten();
+                (s.to_string(), index)
+            })
+            .collect();
+        (!parts.iter().any(|p| p.0.is_empty())).then_some(Self(parts))
     }
 }
 
-/// The value at each path of `fields` in `value` as JSON (`None`: no such field).
+/// The most fields [`pick`] takes at once.
+pub const MAX_FIELDS: usize = 128;
+
+/// A step of the walk: a field name, an element index, or a map key — kept without allocating
+/// for the first two (the walk runs once per sweep case).
+#[derive(Debug, Clone)]
+enum Step {
+    Name(&'static str),
+    Index(usize),
+    Key(String),
+}
+
+impl Step {
+    fn is(&self, segment: &(String, Option<usize>)) -> bool {
+        match self {
+            Self::Name(n) => *n == segment.0,
+            Self::Key(k) => *k == segment.0,
+            Self::Index(i) => segment.1 == Some(*i),
+        }
+    }
+}
+
+/// The value at each path of `fields` in `value` as JSON (`None`: no such field). At most
+/// [`MAX_FIELDS`] fields are looked for.
 pub fn pick<T: Serialize + ?Sized>(value: &T, fields: &[FieldPath]) -> Vec<Option<Value>> {
     let mut out = vec![None; fields.len()];
+    let n = fields.len().min(MAX_FIELDS);
     let mut walker = Walker {
-        fields,
+        fields: &fields[..n],
         out: &mut out,
-        path: Vec::with_capacity(8),
+        depth: 0,
+        active: if n == MAX_FIELDS {
+            u128::MAX
+        } else {
+            (1u128 << n) - 1
+        },
     };
     // A result type whose serialisation fails has no fields to give.
     let _ = value.serialize(&mut walker);
@@ -34,7 +70,10 @@ pub fn pick<T: Serialize + ?Sized>(value: &T, fields: &[FieldPath]) -> Vec<Optio
 struct Walker<'a> {
     fields: &'a [FieldPath],
     out: &'a mut [Option<Value>],
-    path: Vec<String>,
+    /// Segments of the current path.
+    depth: usize,
+    /// The fields whose path starts with the current one (bit i: field i).
+    active: u128,
 }
 
 /// The error of the walk (never raised by the walk itself).
@@ -58,23 +97,27 @@ impl ser::Error for Stop {
 impl Walker<'_> {
     /// The value of the child `segment` of the current path: stored where a field asks for it,
     /// walked into where a field lies below it, skipped otherwise.
-    fn child<T: Serialize + ?Sized>(&mut self, segment: &str, value: &T) -> Result<(), Stop> {
-        let depth = self.path.len();
-        let mut below = false;
-        for (i, f) in self.fields.iter().enumerate() {
-            let p = &f.0;
-            if p.len() > depth && p[depth] == segment && p[..depth] == self.path[..] {
+    fn child<T: Serialize + ?Sized>(&mut self, step: Step, value: &T) -> Result<(), Stop> {
+        let depth = self.depth;
+        let mut below = 0u128;
+        let mut bits = self.active;
+        while bits != 0 {
+            let i = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let p = &self.fields[i].0;
+            if p.len() > depth && step.is(&p[depth]) {
                 if p.len() == depth + 1 {
                     self.out[i] = serde_json::to_value(value).ok();
                 } else {
-                    below = true;
+                    below |= 1 << i;
                 }
             }
         }
-        if below {
-            self.path.push(segment.to_string());
+        if below != 0 {
+            let outer = self.active;
+            (self.active, self.depth) = (below, depth + 1);
             let r = value.serialize(&mut *self);
-            self.path.pop();
+            (self.active, self.depth) = (outer, depth);
             r?;
         }
         Ok(())
@@ -132,7 +175,7 @@ impl<'b, 'a> ser::Serializer for &'b mut Walker<'a> {
         variant: &'static str,
         v: &T,
     ) -> Result<(), Stop> {
-        self.child(variant, v)
+        self.child(Step::Name(variant), v)
     }
     fn serialize_seq(self, _: Option<usize>) -> Result<Seq<'b, 'a>, Stop> {
         Ok(Seq { w: self, index: 0 })
@@ -177,7 +220,7 @@ impl ser::SerializeStruct for &mut Walker<'_> {
         key: &'static str,
         value: &T,
     ) -> Result<(), Stop> {
-        self.child(key, value)
+        self.child(Step::Name(key), value)
     }
     fn end(self) -> Result<(), Stop> {
         Ok(())
@@ -194,7 +237,7 @@ impl Seq<'_, '_> {
     fn element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Stop> {
         let i = self.index;
         self.index += 1;
-        self.w.child(&i.to_string(), v)
+        self.w.child(Step::Index(i), v)
     }
 }
 
@@ -250,7 +293,7 @@ impl ser::SerializeMap for Map<'_, '_> {
     }
     fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Stop> {
         match self.key.take() {
-            Some(k) => self.w.child(&k, v),
+            Some(k) => self.w.child(Step::Key(k), v),
             None => Ok(()),
         }
     }

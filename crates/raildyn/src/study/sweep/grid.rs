@@ -52,9 +52,10 @@ pub fn parse_parameter(spec: &str) -> Result<Parameter, ParameterError> {
         ));
     }
     let values = parse_values(spec, rhs)?;
+    let (param, unit) = Assignment::resolve(key).map_err(|e| bad(&e.to_string()))?;
     let assignments = values
         .iter()
-        .map(|v| Assignment::parse(&format!("{key}={v}")))
+        .map(|v| Assignment::typed(param, key, unit, Assignment::value_of(v)))
         .collect::<Result<Vec<_>, ConfigError>>()
         .map_err(|e| bad(&e.to_string()))?;
     Ok(Parameter {

@@ -118,7 +118,14 @@ impl Sweep {
         let fields = fields
             .iter()
             .map(|f| FieldPath::parse(f).ok_or_else(|| format!("{f:?}: an empty field name")))
-            .collect::<Result<_, _>>()?;
+            .collect::<Result<Vec<_>, _>>()?;
+        if fields.len() > fields::MAX_FIELDS {
+            return Err(format!(
+                "{} fields: at most {} at once",
+                fields.len(),
+                fields::MAX_FIELDS
+            ));
+        }
         Ok(Self {
             base,
             grid,
