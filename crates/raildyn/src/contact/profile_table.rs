@@ -306,13 +306,13 @@ impl ContactTable {
                 (0..COLUMNS)
                     .map(|j| {
                         let col: Vec<f64> = part.iter().map(|n| n.row[j]).collect();
-                        CubicSpline::new(&x, &col).ok_or(ContactError::InvalidParameter(
-                            InvalidInput::new(
+                        CubicSpline::new(&x, &col).ok_or_else(|| {
+                            ContactError::InvalidParameter(InvalidInput::new(
                                 "contact table",
                                 x.len() as f64,
                                 "a stretch between jumps is not ascending in the shift",
-                            ),
-                        ))
+                            ))
+                        })
                     })
                     .collect::<Result<Vec<_>, _>>()
                     .map(Columns::Splines)?

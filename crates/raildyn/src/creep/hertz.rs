@@ -87,18 +87,20 @@ pub fn axis_ratio(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError> {
         + (3.0 * s2 - 2.0 * s) * d1)
         .min(-1e-12);
     let g0 = ln_g.exp().min(1.0);
-    let fail = CreepError::Invalid(InvalidInput::new(
-        "curvature_ratio",
-        curvature_ratio,
-        "internal: elliptic integrals failed",
-    ));
-    let el0 = complete_elliptic(g0).ok_or(fail.clone())?;
+    let fail = || {
+        CreepError::Invalid(InvalidInput::new(
+            "curvature_ratio",
+            curvature_ratio,
+            "internal: elliptic integrals failed",
+        ))
+    };
+    let el0 = complete_elliptic(g0).ok_or_else(fail)?;
     if g0 >= 1.0 {
         return Ok((1.0, el0));
     }
     let residual = ((el0.k - el0.d) / (g0 * g0 * el0.d)).ln() - x;
     let g = (ln_g - residual * slope).exp().min(1.0);
-    let el = complete_elliptic(g).ok_or(fail)?;
+    let el = complete_elliptic(g).ok_or_else(fail)?;
     Ok((g, el))
 }
 
@@ -116,13 +118,13 @@ fn axis_ratio_direct(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError
         Some(((el.k - el.d) / (g * g * el.d), el))
     };
     if curvature_ratio == 1.0 {
-        return complete_elliptic(1.0)
-            .map(|el| (1.0, el))
-            .ok_or(CreepError::Invalid(InvalidInput::new(
+        return complete_elliptic(1.0).map(|el| (1.0, el)).ok_or_else(|| {
+            CreepError::Invalid(InvalidInput::new(
                 "curvature_ratio",
                 curvature_ratio,
                 "internal: elliptic integrals failed",
-            )));
+            ))
+        });
     }
     // Secant in x = ln g on ln(ratio(g)) − ln(target), started at g ≈ ratio^(−2/3) (within a few
     // per cent over the whole range); it converges in a handful of steps. ratio(g) falls
@@ -173,11 +175,13 @@ fn axis_ratio_direct(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError
     let mut side = 0i8;
     for _ in 0..100 {
         let x = (x_lo * f_hi - x_hi * f_lo) / (f_hi - f_lo);
-        let (fx, el) = f(x).ok_or(CreepError::Invalid(InvalidInput::new(
-            "curvature_ratio",
-            curvature_ratio,
-            "internal: elliptic integrals failed",
-        )))?;
+        let (fx, el) = f(x).ok_or_else(|| {
+            CreepError::Invalid(InvalidInput::new(
+                "curvature_ratio",
+                curvature_ratio,
+                "internal: elliptic integrals failed",
+            ))
+        })?;
         if fx.abs() < tol || (x_hi - x_lo).abs() < tol {
             return Ok((x.exp(), el));
         }

@@ -138,14 +138,13 @@ impl Model {
             return Ok(c.creep.given_coefficients());
         }
         let centre = self.geometry.evaluate(0.0, 0.0)?;
-        let k = centre
-            .left
-            .curvatures
-            .ok_or(CreepError::Invalid(InvalidInput::new(
+        let k = centre.left.curvatures.ok_or_else(|| {
+            CreepError::Invalid(InvalidInput::new(
                 "contact curvature",
                 f64::NAN,
                 "the contact model has none (knife-edge rails)",
-            )))?;
+            ))
+        })?;
         let n = c.wheelset.load_kg * GRAVITY_M_S2 / (2.0 * centre.left.contact_angle_rad.cos());
         Ok(contact_mechanics(c, k.a_per_m(), k.b_per_m(), n)?.coefficients)
     }
