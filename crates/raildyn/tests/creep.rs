@@ -11,6 +11,8 @@ use raildyn::creep::{
 };
 use std::f64::consts::PI;
 
+mod common;
+
 #[test]
 fn hertz_m_n_match_the_table() {
     // contact-mechanics.md, "m and n versus θ" (computed from the elliptic integrals).
@@ -95,8 +97,8 @@ fn hertz_degenerate_inputs_are_errors() {
     assert!(msg(hertz(1.0, 1.0, 1e4, 2.1e11, 0.5)).starts_with("poisson_ratio = 0.5"));
 }
 
-/// Rows of kalker_table.csv written out (a/b = 0.5 and b/a = 0.3, 0.1): the test keeps working
-/// without `../shared`.
+/// Rows of kalker_table.csv written out (a/b = 0.5 and b/a = 0.3, 0.1), independently of the
+/// file.
 #[test]
 fn kalker_table_nodes_are_reproduced() {
     let nodes = [
@@ -151,14 +153,7 @@ fn kalker_table_nodes_are_reproduced() {
 
 #[test]
 fn kalker_table_matches_the_reference_file() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/reference/kalker_table.csv"
-    );
-    let Ok(text) = std::fs::read_to_string(path) else {
-        println!("skipped: {path} not found (the reference data live outside the repository)");
-        return;
-    };
+    let text = common::data("reference", "kalker_table.csv");
     let mut rows = 0;
     for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
         let f: Vec<&str> = line.split(',').collect();

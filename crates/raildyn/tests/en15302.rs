@@ -1,13 +1,13 @@
-//! EN 15302 Annex E benchmark cases E1–E4 (`shared/data/en15302/`): the equivalent conicity from
-//! the given Δr tables against the given conicities. Skips with a message when `../shared` is
-//! absent (a user's clone has no shared data).
+//! EN 15302 Annex E benchmark cases E1–E4 (`crates/raildyn/data/en15302/`, from B_ECC): the
+//! equivalent conicity from the given Δr tables against the given conicities, and from the UIC 519
+//! profiles (`data/profiles/`).
 
 use raildyn::contact::conicity::{ConicityMethod, DeltaR};
 
 mod common;
 
-fn data(name: &str) -> Option<String> {
-    common::shared_data("en15302", name)
+fn data(name: &str) -> String {
+    common::data("en15302", name)
 }
 
 fn rows(text: &str) -> Vec<Vec<f64>> {
@@ -23,12 +23,10 @@ fn conicity_from_the_given_delta_r_matches_the_reference() {
     // profiles.md: "tan γe computed from the given Δr tables reproduces the given conicity to
     // within 0.001"; the issue asks for 0.002 at every amplitude the Δr tables cover.
     for case in ["E1", "E2", "E3", "E4"] {
-        let (Some(dr), Some(ref_)) = (
+        let (dr, ref_) = (
             data(&format!("{case}_delta_r.csv")),
             data(&format!("{case}_conicity.csv")),
-        ) else {
-            return;
-        };
+        );
         let pts: Vec<(f64, f64)> = rows(&dr)
             .iter()
             .map(|r| (r[0] * 1e-3, r[1] * 1e-3))
@@ -49,9 +47,8 @@ fn conicity_from_the_given_delta_r_matches_the_reference() {
     }
 }
 
-fn profile(name: &str) -> Option<raildyn::profile::Profile> {
-    let text = common::shared_data("profiles", name)?;
-    Some(raildyn::profile::read::plain(&text, 1e-3).unwrap())
+fn profile(name: &str) -> raildyn::profile::Profile {
+    raildyn::profile::read::plain(&common::data("profiles", name), 1e-3).unwrap()
 }
 
 #[test]
@@ -60,23 +57,18 @@ fn delta_r_and_conicity_from_the_uic519_profiles() {
     // flange contact, not for A and I (±0.5 µm ripple); the conicity stays inside the Annex F band
     // for E1, E2, E4, and E3 leaves it at 2.6–2.9 mm (a two-point tie at y = 2.5 mm).
     use raildyn::contact::profile_search::delta_r;
-    let Some(rail) = profile("SUIC519A.dat") else {
-        println!("skipped: shared/data/profiles not found");
-        return;
-    };
+    let rail = profile("SUIC519A.dat");
     for (case, wheel) in [
         ("E1", "RUIC519A.dat"),
         ("E2", "RUIC519B.dat"),
         ("E3", "RUIC519H.dat"),
         ("E4", "RUIC519I.dat"),
     ] {
-        let (Some(w), Some(dr_ref), Some(con_ref)) = (
+        let (w, dr_ref, con_ref) = (
             profile(wheel),
             data(&format!("{case}_delta_r.csv")),
             data(&format!("{case}_conicity.csv")),
-        ) else {
-            return;
-        };
+        );
         let table = rows(&dr_ref);
         let mut worst_dr: f64 = 0.0;
         let mut pts = Vec::new();

@@ -1,4 +1,4 @@
-//! `raildyn profile show FILE|s1002|60e1`: the points of a profile with slope and curvature.
+//! `raildyn profile show FILE|NAME`: the points of a profile with slope and curvature.
 
 use super::read_text;
 use crate::UsageError;
@@ -19,7 +19,9 @@ pub enum Command {
 #[derive(Debug, clap::Args)]
 pub struct ShowArgs {
     /// `s1002` (wheel, UIC 519 frame: S from the tape circle toward the field side, z up),
-    /// `60e1` (rail head, z up from the top), or a file: SIMPACK `.prw`/`.prr` (z down in the
+    /// `60e1` (rail head, z up from the top), a profile that ships with raildyn (`mbench-s1002`,
+    /// `mbench-uic60`, `mbench-uic60-ban`, `uic519-a`, `-b`, `-h`, `-i`, `uic519-rail-a`;
+    /// crates/raildyn/data/README.md), or a file: SIMPACK `.prw`/`.prr` (z down in the
     /// file: shown negated), MiniProf `.ban` (the benchmark rail's y toward the gauge side and z
     /// down: both negated), or two columns `y z` in raildyn's frame.
     source: String,
@@ -53,6 +55,12 @@ fn load(args: &ShowArgs) -> anyhow::Result<Profile> {
                 .map_err(|e| UsageError(format!("--inclination {}: {e}", args.inclination)))?
                 .rad();
             track::uic60_profile(beta).map_err(|e| bad(&e).into())
+        }
+        name if raildyn::profile::source::BUILT_IN_FILES
+            .iter()
+            .any(|f| f.0 == name) =>
+        {
+            raildyn::profile::source::load(name, 0.0).map_err(|e| UsageError(e).into())
         }
         _ => {
             let path = PathBuf::from(&args.source);

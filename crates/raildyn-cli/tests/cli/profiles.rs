@@ -200,3 +200,26 @@ fn profile_contact_with_yaw_says_it_is_first_order() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("yaw to first order only"));
 }
+
+#[test]
+fn shipped_profiles_are_usable_by_name() {
+    // The Manchester benchmark pair that ships in crates/raildyn/data, by name.
+    let o = raildyn(&["profile", "show", "mbench-s1002", "--every", "100"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).lines().count() > 3);
+    let o = raildyn(&[
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "contact.wheel_profile=mbench-s1002",
+        "--set",
+        "contact.rail_profile=mbench-uic60",
+        "contact",
+        "--y-max-mm",
+        "2",
+        "--y-step-mm",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("wheel mbench-s1002 on rail mbench-uic60"));
+}

@@ -54,15 +54,19 @@ pub struct Contact {
     /// Lateral displacement at which the flange touches, m: the analytic models have no flange,
     /// so curving flags `|y| ≥` this as flange contact. Default 0.007: S1002 on 60E1 at 1435 mm
     /// gauge and 1360 mm back-to-back shows the flange jump of Δr between 6.7 and 6.8 mm
-    /// (EN 15302 case E2, `shared/data/en15302/E2_delta_r.csv`).
+    /// (EN 15302 case E2, `crates/raildyn/data/en15302/E2_delta_r.csv`).
     pub flangeway_clearance_m: f64,
-    /// Wheel profile for `model = "profiles"`: `s1002` or a file (`.prw`, `.ban`, or two columns
-    /// `y z` in mm; UIC 519 frame, S from the tape circle toward the field side). A relative path
-    /// is taken from the working directory. Default `s1002`.
+    /// Wheel profile for `model = "profiles"`: `s1002` (generated), a wheel that ships with
+    /// raildyn (`mbench-s1002`, `uic519-a`, `uic519-b`, `uic519-h`, `uic519-i`;
+    /// `crates/raildyn/data/README.md`) or a file (`.prw`, `.ban`, or two columns `y z` in mm;
+    /// UIC 519 frame, S from the tape circle toward the field side). A relative path is taken from
+    /// the working directory. Default `s1002`.
     pub wheel_profile: String,
-    /// Rail profile for `model = "profiles"`: `60e1` (inclined by `track.rail_inclination_rad`)
-    /// or a file (`.prr`, `.ban`, two columns in mm) already in its inclined local frame (s from
-    /// the top toward the field side, z up). Default `60e1`.
+    /// Rail profile for `model = "profiles"`: `60e1` (generated, inclined by
+    /// `track.rail_inclination_rad`), a rail that ships with raildyn (`mbench-uic60`,
+    /// `mbench-uic60-ban`: 60E1 at 1:40; `uic519-rail-a`: at 1:20) or a file (`.prr`, `.ban`, two
+    /// columns in mm); the shipped rails and files are already in their inclined local frame (s
+    /// from the top toward the field side, z up). Default `60e1`.
     pub rail_profile: String,
     /// Distance between the flange backs, m. Default 1.360 (EN 15302 E2, the Manchester
     /// benchmark).

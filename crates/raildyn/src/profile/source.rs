@@ -18,16 +18,80 @@
 use super::{Profile, read, track};
 use std::path::Path;
 
-/// Loads the profile `spec`. `beta` (rad) inclines the built-in 60E1; a file is taken as it is,
-/// already in its rail's inclined local frame. Errors name the file and line.
+/// The profile files that ship with raildyn (`crates/raildyn/data/profiles`, each with its
+/// source and licence in `data/README.md`), by the name a config gives them: `(name, extension,
+/// text)`. Like any file they are taken as they are (a rail already in its inclined frame).
+pub const BUILT_IN_FILES: [(&str, &str, &str); 8] = [
+    (
+        "mbench-s1002",
+        "prw",
+        include_str!("../../data/profiles/MBench_S1002_v3.prw"),
+    ),
+    (
+        "mbench-uic60",
+        "prr",
+        include_str!("../../data/profiles/MBench_UIC60_v3.prr"),
+    ),
+    (
+        "mbench-uic60-ban",
+        "ban",
+        include_str!("../../data/profiles/MBench_UIC60_v3.ban"),
+    ),
+    (
+        "uic519-a",
+        "dat",
+        include_str!("../../data/profiles/RUIC519A.dat"),
+    ),
+    (
+        "uic519-b",
+        "dat",
+        include_str!("../../data/profiles/RUIC519B.dat"),
+    ),
+    (
+        "uic519-h",
+        "dat",
+        include_str!("../../data/profiles/RUIC519H.dat"),
+    ),
+    (
+        "uic519-i",
+        "dat",
+        include_str!("../../data/profiles/RUIC519I.dat"),
+    ),
+    (
+        "uic519-rail-a",
+        "dat",
+        include_str!("../../data/profiles/SUIC519A.dat"),
+    ),
+];
+
+/// The names `load` knows besides file paths, for messages and help.
+pub fn built_in_names() -> Vec<&'static str> {
+    let mut names = vec!["s1002", "60e1"];
+    names.extend(BUILT_IN_FILES.iter().map(|f| f.0));
+    names
+}
+
+/// Loads the profile `spec`: a generated built-in (`s1002`, `60e1` inclined by `beta`, rad), a
+/// shipped file by its name ([`BUILT_IN_FILES`]), or a file path (taken as it is, a rail already
+/// in its inclined local frame). Errors name the file and line.
 pub fn load(spec: &str, beta: f64) -> Result<Profile, String> {
-    match spec.to_lowercase().as_str() {
+    let lower = spec.to_lowercase();
+    if let Some((name, ext, text)) = BUILT_IN_FILES.iter().find(|f| f.0 == lower) {
+        return parse(text, ext, 1e-3).map_err(|e| format!("{name}: {e}"));
+    }
+    match lower.as_str() {
         "s1002" => track::s1002_profile().map_err(|e| format!("s1002: {e}")),
         "60e1" | "uic60" => track::uic60_profile(beta).map_err(|e| format!("60e1: {e}")),
         _ => {
             let path = Path::new(spec);
-            let text =
-                std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
+                std::io::ErrorKind::NotFound => format!(
+                    "{}: {e}; it is not a built-in profile either ({})",
+                    path.display(),
+                    built_in_names().join(", ")
+                ),
+                _ => format!("{}: {e}", path.display()),
+            })?;
             let ext = path
                 .extension()
                 .and_then(|e| e.to_str())

@@ -15,20 +15,25 @@ pub const TEXTBOOK_CREEP: [&str; 8] = [
     "effects.gyroscopic=false",
 ];
 
-/// The text of `shared/data/{dir}/{name}` (the reference data outside the repository), or `None`
-/// with a printed reason when it is absent (a user's clone has no shared data).
-pub fn shared_data(dir: &str, name: &str) -> Option<String> {
-    let path = format!(
-        "{}/../../../shared/data/{dir}/{name}",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    match std::fs::read_to_string(&path) {
-        Ok(t) => Some(t),
-        Err(_) => {
-            println!("skipped: {path} not found (the reference data live outside the repository)");
-            None
-        }
-    }
+/// The path of `crates/raildyn/data/{dir}/{name}`, the reference data that ship with raildyn
+/// (`data/README.md` gives each file's source and licence).
+pub fn data_path(dir: &str, name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("data")
+        .join(dir)
+        .join(name)
+}
+
+/// The text of `crates/raildyn/data/{dir}/{name}`. A missing file fails the test: the data are
+/// part of the repository, and a test never passes because its data are absent.
+pub fn data(dir: &str, name: &str) -> String {
+    let path = data_path(dir, name);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| {
+        panic!(
+            "reference data {} cannot be read ({e}); it ships with the repository",
+            path.display()
+        )
+    })
 }
 
 /// The bogie of a (validated) config, for steady curving.

@@ -228,9 +228,8 @@ fn fuzz_seeds() -> Vec<String> {
         "XYPoints=5\nXOffset=0\n0,0\n1,0.1\n2,0.3\n3,0.6\n4,1\n".to_string(),
     ];
     for name in ["MBench_S1002_v3.prw", "MBench_UIC60_v3.ban", "RUIC519A.dat"] {
-        if let Some(t) = data(name) {
-            seeds.push(t.lines().take(120).collect::<Vec<_>>().join("\n"));
-        }
+        let t = data(name);
+        seeds.push(t.lines().take(120).collect::<Vec<_>>().join("\n"));
     }
     seeds
 }
@@ -342,11 +341,7 @@ fn benchmark_files_are_placed_as_the_generated_profiles() {
     // benchmark rail also y toward the gauge side: turned into raildyn's frames, the benchmark
     // wheel gives the generated S1002's contact (they differ by 1.6e-6 mm), and the benchmark
     // rail, in its .prr and .ban copies alike, the generated 60E1 at 1:40's (0.04 mm apart).
-    let (Some(_), Some(_)) = (data("MBench_S1002_v3.prw"), data("MBench_UIC60_v3.prr")) else {
-        return;
-    };
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/profiles");
+    let dir = common::data_path("profiles", "");
     let file = |name: &str| format!("{}", dir.join(name).display());
     let table = |sets: &[String]| {
         let mut all = vec![
@@ -394,11 +389,7 @@ fn benchmark_files_are_placed_as_the_generated_profiles() {
 
 #[test]
 fn profiles_in_the_wrong_frame_are_refused() {
-    let Some(_) = data("RUIC519A.dat") else {
-        return;
-    };
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/profiles");
+    let dir = common::data_path("profiles", "");
     let err = |key: &str, name: &str| {
         raildyn::config::load(
             None,
@@ -461,4 +452,45 @@ proptest! {
             }
         }
     }
+}
+
+#[test]
+fn shipped_profiles_by_name_are_the_files() {
+    // `contact.wheel_profile = "mbench-s1002"` is the file `data/profiles/MBench_S1002_v3.prw`
+    // (and so for every name of `BUILT_IN_FILES`): the same profile, point for point.
+    use raildyn::profile::source::{BUILT_IN_FILES, load};
+    let files = [
+        "MBench_S1002_v3.prw",
+        "MBench_UIC60_v3.prr",
+        "MBench_UIC60_v3.ban",
+        "RUIC519A.dat",
+        "RUIC519B.dat",
+        "RUIC519H.dat",
+        "RUIC519I.dat",
+        "SUIC519A.dat",
+    ];
+    for ((name, _, _), file) in BUILT_IN_FILES.iter().zip(files) {
+        let path = common::data_path("profiles", file);
+        let by_name = load(name, 0.0).unwrap();
+        let by_path = load(path.to_str().unwrap(), 0.0).unwrap();
+        assert!(by_name.points().eq(by_path.points()), "{name}");
+        assert!(load(&name.to_uppercase(), 0.0).is_ok());
+    }
+    // An unknown name says which names there are.
+    let e = load("mbench-s1003", 0.0).unwrap_err();
+    assert!(
+        e.contains("not a built-in profile either (s1002, 60e1, mbench-s1002,"),
+        "{e}"
+    );
+    // The shipped benchmark pair in a config.
+    let c = raildyn::config::load(
+        None,
+        &[
+            "contact.model=\"profiles\"".into(),
+            "contact.wheel_profile=\"mbench-s1002\"".into(),
+            "contact.rail_profile=\"mbench-uic60\"".into(),
+        ],
+    )
+    .unwrap();
+    assert!(raildyn::model::profile_table(&c).is_ok());
 }

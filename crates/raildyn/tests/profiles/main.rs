@@ -1,5 +1,5 @@
-//! Profiles: generators against the Manchester benchmark files (`shared/data/profiles`), readers
-//! against malformed input. Tests that need `../shared` skip with a message when it is absent.
+//! Profiles: generators against the Manchester benchmark files (`crates/raildyn/data/profiles`),
+//! readers against malformed input, profiles in contact.
 
 use proptest::prelude::*;
 use raildyn::profile::{Profile, ProfileError, read, s1002, uic60};
@@ -9,6 +9,6 @@ mod common;
 mod contact;
 mod shapes;
 
-fn data(name: &str) -> Option<String> {
-    common::shared_data("profiles", name)
+fn data(name: &str) -> String {
+    common::data("profiles", name)
 }

@@ -22,9 +22,7 @@ fn s1002_check_values() {
 fn s1002_matches_the_benchmark_file() {
     // profiles.md: against MBench_S1002_v3.prw (S = −y_file, F = +z_file) the largest deviation
     // over its 399 points is 1.6e-6 mm; the issue asks 1e-4 mm.
-    let Some(text) = data("MBench_S1002_v3.prw") else {
-        return;
-    };
+    let text = data("MBench_S1002_v3.prw");
     let p = read::simpack(&text).unwrap();
     let mut worst: f64 = 0.0;
     let mut n = 0;
@@ -64,9 +62,7 @@ fn uic60_arcs_and_cant() {
 fn uic60_at_1_40_matches_the_benchmark_file() {
     // profiles.md: against MBench_UIC60_v3.prr (canted 1:40; y < 0 gauge side, z down, origin at
     // the top) the largest deviation is 0.040 mm; the issue asks 0.05 mm over the head.
-    let Some(text) = data("MBench_UIC60_v3.prr") else {
-        return;
-    };
+    let text = data("MBench_UIC60_v3.prr");
     let file = read::simpack(&text).unwrap();
     let ours = Profile::new(
         &uic60::head_points_mm((1.0f64 / 40.0).atan(), 0.05)
@@ -94,9 +90,7 @@ fn uic60_at_1_40_matches_the_benchmark_file() {
     assert!(n > 100);
     assert!(worst < 0.05e-3, "{worst}");
     // The MiniProf copy of the same rail reads to the same points.
-    let Some(ban) = data("MBench_UIC60_v3.ban") else {
-        return;
-    };
+    let ban = data("MBench_UIC60_v3.ban");
     let m = read::miniprof(&ban).unwrap();
     assert!(m.points().count() > 400);
 }
