@@ -11,8 +11,10 @@ use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-/// Railway vehicle lateral dynamics: wheel–rail contact geometry on rails of any inclination, and
-/// contact mechanics (Hertz, Kalker, creep-force laws).
+/// Railway vehicle lateral dynamics on rails of any inclination: wheel–rail contact geometry
+/// (two arcs, cone, real profiles), contact mechanics (Hertz, Kalker, four creep-force laws),
+/// steady curving of a bogie, linear stability and critical speed (wheelset, bogie, 17-DOF
+/// vehicle), sweeps over any parameters, and the paper's study as a report.
 ///
 /// All quantities are SI (m, kg, s, N, rad) unless an option's name says otherwise (`_mm`).
 /// The model is the embedded default (the paper's values; `raildyn config show` prints it),
@@ -35,7 +37,8 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// The paper's whole study recomputed: Figures 5–11, Table 1, the claims checked; writes
-    /// DIR/index.html, report.md, SVG figures and CSV data, and prints a summary.
+    /// DIR/index.html, report.md, every figure as SVG and PNG with its data as CSV, and prints a
+    /// summary.
     Report(commands::report::Args),
     /// Contact geometry versus lateral displacement y: rolling radii, contact angles, contact
     /// positions, wheelset roll and centre height, and the model's central constants.
@@ -47,10 +50,10 @@ enum Command {
     /// yaw angles, creepages and forces per wheel.
     Curve(commands::curve::Args),
     /// Linear stability on straight track: eigenvalues, modes and critical speed of the free or
-    /// restrained wheelset or the bogie.
+    /// restrained wheelset, the bogie or the 17-DOF vehicle.
     Stability(commands::stability::Args),
-    /// An analysis (curve, stability, contact) over a full grid of parameters, in parallel, to
-    /// CSV in case order; `sweep merge` joins shards.
+    /// An analysis (curve, stability, contact, conicity) over a full grid of parameters, in
+    /// parallel, to CSV in case order; `sweep merge` joins shards.
     Sweep(commands::sweep::Args),
     /// Equivalent conicity versus amplitude (EN 15302 Annex B, or Annex C) from a Δr table or the
     /// configured contact geometry.

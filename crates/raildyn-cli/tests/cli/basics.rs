@@ -186,6 +186,46 @@ fn help_explains_units() {
     }
 }
 
+/// The help keeps up with the code: every subcommand and what it covers in the top-level help,
+/// every stability model in `stability --help` and `sweep --help`, every sweep analysis, the
+/// report's PNGs.
+#[test]
+fn help_names_every_command_model_and_analysis() {
+    let help = |args: &[&str]| {
+        let o = raildyn(args);
+        assert!(o.status.success(), "{args:?}");
+        stdout(&o)
+    };
+    let top = help(&["--help"]);
+    for s in [
+        "report",
+        "contact",
+        "creep",
+        "curve",
+        "stability",
+        "sweep",
+        "conicity",
+        "profile",
+        "config",
+        "curving",
+        "critical speed",
+        "17-DOF",
+    ] {
+        assert!(top.contains(s), "raildyn --help lacks {s}: {top}");
+    }
+    for cmd in ["stability", "sweep"] {
+        let h = help(&[cmd, "--help"]);
+        for m in ["free-wheelset", "restrained-wheelset", "bogie", "vehicle"] {
+            assert!(h.contains(m), "{cmd} --help lacks {m}: {h}");
+        }
+    }
+    let h = help(&["sweep", "--help"]);
+    for a in ["curve", "stability", "contact", "conicity"] {
+        assert!(h.contains(a), "sweep --help lacks {a}: {h}");
+    }
+    assert!(help(&["report", "--help"]).contains("PNG"));
+}
+
 #[test]
 fn creep_json_has_the_documented_shape() {
     // CONTACT's reference ellipse: A = 0.8464, B = 2.406 1/m, N = 82 kN, G = 82 GPa, ν = 0.28

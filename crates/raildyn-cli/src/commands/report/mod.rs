@@ -17,8 +17,8 @@ use std::time::Instant;
 /// Options of `raildyn report`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Folder for index.html, report.md, the figures (SVG) and their data (CSV); created if
-    /// missing, files replaced atomically.
+    /// Folder for index.html, report.md, the figures (SVG and PNG) and their data (CSV); created
+    /// if missing, files replaced atomically.
     #[arg(long, default_value = "report", value_name = "DIR")]
     out: PathBuf,
 }
