@@ -12,6 +12,7 @@
 
 pub mod conical;
 pub mod conicity;
+pub mod elastic;
 pub mod flange;
 mod profile_gap;
 mod profile_roll;

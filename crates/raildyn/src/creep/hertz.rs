@@ -266,9 +266,58 @@ pub fn hertz(
     })
 }
 
+/// The Hertz contact whose normal approach is `approach_m` (m): the load that gives it and the
+/// ellipse under that load. The approach grows as `N^{2/3}` (`δ = p0·b·K(e)/E*` with `p0 ∝ N/c²`,
+/// `c ∝ N^{1/3}`), so `N = (δ/δ1)^{3/2}` N with `δ1` the approach under 1 N, and the semi-axes
+/// scale as `N^{1/3}`. This is the elastic law of a contact patch whose interpenetration is
+/// known (`contact::elastic`).
+pub fn hertz_at_approach(
+    a_per_m: f64,
+    b_per_m: f64,
+    approach_m: f64,
+    youngs_modulus_pa: f64,
+    poisson_ratio: f64,
+) -> Result<HertzContact, CreepError> {
+    positive("approach_m", approach_m)?;
+    let unit = hertz(a_per_m, b_per_m, 1.0, youngs_modulus_pa, poisson_ratio)?;
+    let n = (approach_m / unit.approach_m).powf(1.5);
+    let s = n.cbrt();
+    Ok(HertzContact {
+        a_m: unit.a_m * s,
+        b_m: unit.b_m * s,
+        max_pressure_pa: unit.max_pressure_pa * s,
+        approach_m,
+        stiffness_n_m: 1.5 * n / approach_m,
+        m: unit.m,
+        n: unit.n,
+    })
+}
+
+/// The normal load of a [`HertzContact`], N: `N = 2π·a·b·p0/3`.
+impl HertzContact {
+    /// The normal load that makes this ellipse and pressure, N.
+    pub fn normal_load_n(&self) -> f64 {
+        2.0 * PI * self.a_m * self.b_m * self.max_pressure_pa / 3.0
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_approach_gives_back_its_load() {
+        // Hertz: δ ∝ N^{2/3}. The paper's centred contact (A = 1.081, B = 0.2125 1/m) under
+        // 83 kN, and back from its approach.
+        let h = hertz(1.081, 0.2125, 83_000.0, 2.1e11, 0.28).unwrap();
+        let back = hertz_at_approach(1.081, 0.2125, h.approach_m, 2.1e11, 0.28).unwrap();
+        assert!((back.normal_load_n() - 83_000.0).abs() < 1e-6 * 83_000.0);
+        assert!((back.a_m - h.a_m).abs() < 1e-12 && (back.b_m - h.b_m).abs() < 1e-12);
+        assert!((h.normal_load_n() - 83_000.0).abs() < 1e-6 * 83_000.0);
+        // Twice the approach: 2^{3/2} times the load.
+        let twice = hertz_at_approach(1.081, 0.2125, 2.0 * h.approach_m, 2.1e11, 0.28).unwrap();
+        assert!((twice.normal_load_n() / 83_000.0 - 2f64.powf(1.5)).abs() < 1e-9);
+    }
 
     #[test]
     fn table_matches_the_direct_solve() {

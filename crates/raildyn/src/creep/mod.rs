@@ -14,7 +14,7 @@ pub mod polach;
 pub mod shen_hedrick_elkins;
 
 pub use fastsim::{Fastsim, GridLayout, TractionBound};
-pub use hertz::{HertzContact, hertz};
+pub use hertz::{HertzContact, hertz, hertz_at_approach};
 pub use kalker::{CreepCoefficients, KalkerCoefficients, kalker_coefficients};
 pub use linear::LinearKalker;
 pub use polach::Polach;
