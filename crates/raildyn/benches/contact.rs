@@ -48,3 +48,28 @@ fn profile_table_201_shifts(b: Bencher) {
     assert_eq!(ys.len(), 201);
     b.bench(|| ContactTable::new(&ws, black_box(&ys)).unwrap());
 }
+
+/// Issue 12: the elastic multi-point contact's direct search, one wheel, S1002 on 60E1 at 1:40,
+/// tread only (y = 0) and tread + flange (y = −6.5 mm, two patches). Target ≤ 20 µs.
+#[divan::bench(args = [0.0, -6.5e-3])]
+fn elastic_wheel_direct(b: Bencher, y: f64) {
+    use raildyn::contact::elastic::WheelsetPose;
+    let cfg = raildyn::config::load(
+        None,
+        &[
+            "contact.model=profiles".into(),
+            "track.rail_inclination_rad=\"1:40\"".into(),
+        ],
+    )
+    .unwrap();
+    let m = raildyn::model::Model::new(cfg).unwrap();
+    let e = m.elastic().unwrap();
+    let pose = WheelsetPose {
+        y_m: y,
+        z_m: -8e-5,
+        roll_rad: 0.0,
+        yaw_rad: 0.0,
+    };
+    let mut scratch = raildyn::contact::elastic::ElasticScratch::default();
+    b.bench_local(|| e.wheel(1.0, black_box(&pose), &mut scratch).unwrap());
+}

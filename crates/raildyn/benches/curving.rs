@@ -65,3 +65,24 @@ fn radius_sweep_1000(b: Bencher, given_coefficients: bool) {
         sum
     });
 }
+
+/// Issue 12: one solve on S1002/60E1 at 1:40 with the elastic multi-point contact (cold), at
+/// 2000 m (tread) and 300 m (flange contact). Target ≤ 200 µs.
+#[divan::bench(args = [2000.0, 300.0], sample_count = 20)]
+fn one_solve_elastic_profiles(b: Bencher, radius_m: f64) {
+    let c = load(
+        None,
+        &[
+            "contact.model=profiles".into(),
+            "track.rail_inclination_rad=\"1:40\"".into(),
+            format!("track.curve_radius_m={radius_m}"),
+        ],
+    )
+    .unwrap();
+    let m = raildyn::model::Model::new(c.clone())
+        .unwrap()
+        .bogie()
+        .unwrap();
+    let case = raildyn::model::curve_case(&c);
+    b.bench(|| raildyn::analysis::curving::solve(&m, black_box(&case), None).unwrap());
+}

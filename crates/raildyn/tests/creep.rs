@@ -140,7 +140,7 @@ fn kalker_table_nodes_are_reproduced() {
                 (k.c11, c11[j]),
                 (k.c22, c22[j]),
                 (k.c23, c23[j]),
-                (k.c33.unwrap(), c33[j]),
+                (k.c33, c33[j]),
             ] {
                 assert!(
                     (got - want).abs() < tol * want,
@@ -163,7 +163,7 @@ fn kalker_table_matches_the_reference_file() {
         for (j, nu) in [0.0, 0.25].into_iter().enumerate() {
             let k = kalker_coefficients(aob, nu).unwrap();
             let want = [v[j], v[3 + j], v[6 + j], v[9 + j]];
-            let got = [k.c11, k.c22, k.c23, k.c33.unwrap()];
+            let got = [k.c11, k.c22, k.c23, k.c33];
             for (a, b) in got.iter().zip(want) {
                 assert!((a - b).abs() < 1e-12 * b, "{line}: {a} vs {b}");
             }
@@ -205,23 +205,30 @@ fn kalker_junction_with_the_asymptotes() {
         println!(
             "{side} junction at g = 0.1, ν = 0.28: C11 {j11:+.4}, C22 {j22:+.4}, C23 {j23:+.4}"
         );
-        assert!(s.c33.is_none());
+        assert!(s.c33_extrapolated && !t.c33_extrapolated);
+        // C33 beyond the table continues from its edge (docs/model.md §12.5: g·C33 held where
+        // a/b < 0.1, C33 held where b/a < 0.1): continuous at the edge.
+        assert!(
+            jump(t.c33, s.c33).abs() < 1e-8,
+            "{side}: C33 {} {}",
+            t.c33,
+            s.c33
+        );
         // None of the jumps exceeds 6 %.
         for j in [j11, j22, j23] {
             assert!(j.abs() < 0.06, "{side}: {j}");
         }
     }
-    let e = raildyn::creep::CreepCoefficients::from_kalker(
-        1e-3,
-        20e-3,
-        8e10,
-        &kalker_coefficients(0.05, 0.28).unwrap(),
-    )
-    .unwrap_err();
-    assert_eq!(
-        e.to_string(),
-        "C33 at a/b = 0.05 is outside Kalker's table (0.1 ≤ a/b ≤ 10), and raildyn has no slender-ellipse asymptote for it"
-    );
+    // Further out: g·C33 constant on the a/b side, C33 constant on the b/a side (raildyn's
+    // extension, no external reference).
+    let edge = kalker_coefficients(TABLE_G_MIN, 0.28).unwrap().c33;
+    let k = kalker_coefficients(0.05, 0.28).unwrap();
+    assert!((k.c33 - 2.0 * edge).abs() < 1e-12 * edge, "{}", k.c33);
+    let edge = kalker_coefficients(1.0 / TABLE_G_MIN, 0.28).unwrap().c33;
+    let k = kalker_coefficients(20.0, 0.28).unwrap();
+    assert!((k.c33 - edge).abs() < 1e-12 * edge, "{}", k.c33);
+    let f = raildyn::creep::CreepCoefficients::from_kalker(1e-3, 20e-3, 8e10, &k).unwrap();
+    assert!(f.check().is_ok());
 }
 
 /// The `tractcurv` case: N = 106.7 kN, μ = 0.33, a = 6.304 mm, b = 12.61 mm, ν = 0.28, G = 82 GPa.

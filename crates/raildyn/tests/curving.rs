@@ -349,9 +349,11 @@ fn paper_figure_sweeps_cover_the_paper_ranges() {
 
 /// S1002 on 60E1 with the textbook's simplifications (given f11 = f22 = 10 MN, no spin, no
 /// gravitational stiffness, balanced cant).
+/// Curving on S1002/60E1 with the rigid (single-point) contact of the profile table.
 fn profiles(extra: &[&str]) -> (Config, Result<CurvingResult, CurvingError>) {
     let mut sets = vec![
         "contact.model=profiles",
+        "contact.normal=rigid",
         "secondary.longitudinal_stiffness_n_m=0",
     ];
     sets.extend_from_slice(&common::TEXTBOOK_CREEP);

@@ -79,6 +79,8 @@ struct Coefficients {
     c22: Option<f64>,
     c23: Option<f64>,
     c33: Option<f64>,
+    /// C33 outside Kalker's table, extended from its edge.
+    c33_extrapolated: bool,
     f11_n: f64,
     f22_n: f64,
     f23_n_m: f64,
@@ -315,7 +317,8 @@ fn coefficients(cm: &model::ContactMechanics) -> Coefficients {
         c11: k.map(|k| k.c11),
         c22: k.map(|k| k.c22),
         c23: k.map(|k| k.c23),
-        c33: k.and_then(|k| k.c33),
+        c33: k.map(|k| k.c33),
+        c33_extrapolated: k.is_some_and(|k| k.c33_extrapolated),
         f11_n: c.f11_n,
         f22_n: c.f22_n,
         f23_n_m: c.f23_n_m,
@@ -382,7 +385,11 @@ fn table(r: &Report, cfg: &Config, law: &dyn CreepLaw, base: [f64; 3]) -> String
             "Kalker (a/b = {:.4}, ν = {}): C11 = {c11:.4}  C22 = {c22:.4}  C23 = {c23:.4}  C33 = {}\n",
             e.a_m / e.b_m,
             cfg.creep.poisson_ratio,
-            c.c33.map_or("—".to_string(), |v| format!("{v:.4}")),
+            match (c.c33, c.c33_extrapolated) {
+                (Some(v), false) => format!("{v:.4}"),
+                (Some(v), true) => format!("{v:.4} (beyond the table, extended from its edge)"),
+                (None, _) => "—".to_string(),
+            },
         )),
         _ => s.push_str("coefficients given in the config (creep.coefficients = \"given\")\n"),
     }

@@ -52,6 +52,9 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         case.cant_m = case.balanced_cant_m(bogie.rail_centre_distance_m);
     }
     let result = curving::solve(&bogie, &case, None).map_err(failure)?;
+    for w in &result.warnings {
+        eprintln!("warning: {w}");
+    }
     let text = match args.format {
         Format::Json => serde_json::to_string_pretty(&result)? + "\n",
         Format::Csv => csv(&result),

@@ -142,11 +142,14 @@ fn stability_and_curving_run_on_profiles() {
     // tests/stability.rs of the library.
     assert!((g - 0.1786).abs() < 1e-3, "{g}");
     assert!(v["critical_speed_m_s"].as_f64().unwrap() > 10.0);
-    // Curving where a wheelset would need two-point contact: one line naming the jump.
+    // Curving where a wheelset would need two-point contact: the rigid contact says so in one
+    // line naming the jump.
     let o = raildyn(&[
         "curve",
         "--set",
         "contact.model=profiles",
+        "--set",
+        "contact.normal=rigid",
         "--set",
         "track.rail_inclination_rad=\"1:40\"",
         "--set",

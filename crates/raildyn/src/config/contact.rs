@@ -100,6 +100,27 @@ pub struct Contact {
     /// The same for the rail profiles.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rail_profile_smoothing_m: Option<f64>,
+    /// Normal contact: `auto` (elastic for real profiles, rigid for the analytic models),
+    /// `rigid` (one contact point per wheel, its load from equilibrium) or `elastic` (real
+    /// profiles only: multi-point contact, loads from the interpenetration by Hertz's strip
+    /// stiffness, docs/model.md §12). Default `auto`.
+    pub normal: NormalContact,
+    /// Factor on the interpenetration of the elastic contact, (0, 1]: 1 is Hertz's; the
+    /// virtual-penetration methods of non-Hertzian contact take about 0.55 for the patch's
+    /// shape (Kik & Piotrowski 2008). Default 1.
+    pub penetration_reduction: f64,
+}
+
+/// How the normal contact is modelled (`contact.normal`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum NormalContact {
+    /// Elastic for `profiles`, rigid for the analytic models.
+    Auto,
+    /// One contact point per wheel, its normal load a constraint force.
+    Rigid,
+    /// Elastic multi-point contact (real profiles).
+    Elastic,
 }
 
 /// The amplitude of the harmonic linearisation of tabulated profiles when
@@ -127,6 +148,8 @@ impl Default for Contact {
             linearisation_amplitude_m: None,
             wheel_profile_smoothing_m: None,
             rail_profile_smoothing_m: None,
+            normal: NormalContact::Auto,
+            penetration_reduction: 1.0,
         }
     }
 }
@@ -168,6 +191,18 @@ impl Contact {
         match (self.equivalent_conicity, self.wheel_transverse_radius_m) {
             (_, Some(r)) => Tread::WheelRadius(r),
             (g, None) => Tread::Conicity(g.unwrap_or(f64::NAN)),
+        }
+    }
+}
+
+impl Contact {
+    /// Whether the elastic multi-point contact is used (`normal = "elastic"`, or `"auto"` with
+    /// real profiles).
+    pub fn is_elastic(&self) -> bool {
+        match self.normal {
+            NormalContact::Elastic => true,
+            NormalContact::Rigid => false,
+            NormalContact::Auto => self.model == ContactModel::Profiles,
         }
     }
 }

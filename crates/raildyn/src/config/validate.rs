@@ -181,17 +181,13 @@ fn validate_creep(c: &Config) -> Result<(), ConfigError> {
 
 /// A creep-layer parameter error as a config error on its `creep.` key.
 fn creep_key(e: &crate::creep::CreepError) -> ConfigError {
-    match e {
-        crate::creep::CreepError::Invalid(i) => {
-            let key = match i.name.as_ref() {
-                "grid_nx" => "creep.fastsim_cells_x".to_string(),
-                "grid_ny" => "creep.fastsim_cells_y".to_string(),
-                other => format!("creep.{other}"),
-            };
-            ConfigError::invalid(&key, &i.value, i.rule.clone())
-        }
-        other => ConfigError::invalid("creep", "", other.to_string()),
-    }
+    let crate::creep::CreepError::Invalid(i) = e;
+    let key = match i.name.as_ref() {
+        "grid_nx" => "creep.fastsim_cells_x".to_string(),
+        "grid_ny" => "creep.fastsim_cells_y".to_string(),
+        other => format!("creep.{other}"),
+    };
+    ConfigError::invalid(&key, &i.value, i.rule.clone())
 }
 
 fn validate_contact(c: &Config) -> Result<(), ConfigError> {
@@ -230,6 +226,23 @@ fn validate_contact(c: &Config) -> Result<(), ConfigError> {
             k.back_to_back_m,
             "must lie between 1 m and the track gauge",
         ));
+    }
+    if !(k.penetration_reduction > 0.0 && k.penetration_reduction <= 1.0) {
+        return Err(ConfigError::invalid(
+            "contact.penetration_reduction",
+            k.penetration_reduction,
+            "must lie in (0, 1]",
+        ));
+    }
+    if k.normal == super::NormalContact::Elastic && k.model != ContactModel::Profiles {
+        return Err(ConfigError::Type {
+            key: "contact.normal".into(),
+            message: format!(
+                "\"elastic\" needs real profiles (contact.model = \"profiles\"); the {} model's contact is rigid",
+                k.model.as_str()
+            ),
+            location: super::Location::Unknown,
+        });
     }
     validate_profiles(c)?;
     if k.model == ContactModel::Conical {

@@ -13,12 +13,15 @@
 pub mod conical;
 pub mod conicity;
 pub mod elastic;
+mod elastic_interval;
+mod elastic_strips;
 pub mod flange;
 mod profile_gap;
 mod profile_roll;
 pub mod profile_search;
 pub mod profile_table;
 pub mod profile_wheelset;
+pub mod strip_stiffness;
 pub mod two_arc;
 pub mod two_arc_exact;
 pub mod two_arc_linear;

@@ -3,7 +3,11 @@
 //! Interpolation as CONTACT's `linrol` does it: linear in `g = min(a/b, b/a)` between the table
 //! rows of the right branch (a ≤ b or a ≥ b), then over Poisson's ratio by the quadratic through
 //! ν = 0, 0.25, 0.5 in `1/C`. Below g = 0.1 the slender-ellipse asymptotes of
-//! `contact-mechanics.md` give C11, C22, C23; C33 has none here and is `None` there.
+//! `contact-mechanics.md` give C11, C22, C23. For C33 raildyn has no published asymptote at hand
+//! and extends the table's own trend from its edge (docs/model.md §12.5): `g·C33` held at its
+//! g = 0.1 value where a/b < 0.1 (the rows give g·C33 = 0.642, 0.692, 0.747 at g = 0.1, 0.2, 0.3,
+//! ν = 0: C33 grows as 1/g), C33 held where b/a < 0.1 (0.795, 0.828, 0.868: nearly flat); such
+//! values are flagged ([`KalkerCoefficients::c33_extrapolated`]).
 //!
 //! `f11 = G·a·b·C11`, `f22 = G·a·b·C22`, `f23 = G·(ab)^1.5·C23`, `f33 = G·(ab)²·C33`; the paper's
 //! C11 … C33 are these f's.
@@ -26,8 +30,10 @@ pub struct KalkerCoefficients {
     pub c22: f64,
     /// C23 (lateral/spin).
     pub c23: f64,
-    /// C33 (spin); `None` outside the table (a/b < 0.1 or > 10).
-    pub c33: Option<f64>,
+    /// C33 (spin); outside the table (a/b < 0.1 or > 10) extended from its edge (module doc).
+    pub c33: f64,
+    /// Whether C33 lies outside Kalker's table, extended from its edge.
+    pub c33_extrapolated: bool,
 }
 
 /// Kalker's f-coefficients of one contact (per wheel).
@@ -52,9 +58,7 @@ impl CreepCoefficients {
         c: &KalkerCoefficients,
     ) -> Result<Self, CreepError> {
         let ab = a_m * b_m;
-        let c33 = c.c33.ok_or(CreepError::C33OutsideTable {
-            a_over_b: a_m / b_m,
-        })?;
+        let c33 = c.c33;
         Ok(Self {
             f11_n: shear_modulus_pa * ab * c.c11,
             f22_n: shear_modulus_pa * ab * c.c22,
@@ -109,13 +113,32 @@ pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> Result<KalkerCoefficients,
         } else {
             asymptote_a_long(g, nu)
         };
+        let edge = table_at(table, TABLE_G_MIN, nu)[3];
+        let c33 = if a_over_b <= 1.0 {
+            edge * TABLE_G_MIN / g
+        } else {
+            edge
+        };
         return Ok(KalkerCoefficients {
             c11,
             c22,
             c23,
-            c33: None,
+            c33,
+            c33_extrapolated: true,
         });
     }
+    let c = table_at(table, g, nu);
+    Ok(KalkerCoefficients {
+        c11: c[0],
+        c22: c[1],
+        c23: c[2],
+        c33: c[3],
+        c33_extrapolated: false,
+    })
+}
+
+/// The table's [C11, C22, C23, C33] at `g` (0.1 ≤ g ≤ 1) and ν.
+fn table_at(table: &[[[f64; 3]; 4]; 10], g: f64, nu: f64) -> [f64; 4] {
     // Rows at g = 0.1·(i + 1); interpolate linearly between rows i and i + 1.
     let i = ((10.0 * g).floor() as usize).clamp(1, 9) - 1;
     let fac = 10.0 * g - (i + 1) as f64;
@@ -127,12 +150,7 @@ pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> Result<KalkerCoefficients,
             + 8.0 * nu * (nu - 0.25) / at_nu(2);
         *ck = 1.0 / inv;
     }
-    Ok(KalkerCoefficients {
-        c11: c[0],
-        c22: c[1],
-        c23: c[2],
-        c33: Some(c[3]),
-    })
+    c
 }
 
 /// Slender ellipse with the rolling semi-axis short, `g = a/b → 0`.

@@ -81,14 +81,6 @@ pub enum CreepError {
     /// An input violates its rule.
     #[error(transparent)]
     Invalid(#[from] InvalidInput),
-    /// Kalker's C33 is only tabulated for 0.1 ≤ a/b ≤ 10.
-    #[error(
-        "C33 at a/b = {a_over_b} is outside Kalker's table (0.1 ≤ a/b ≤ 10), and raildyn has no slender-ellipse asymptote for it"
-    )]
-    C33OutsideTable {
-        /// Semi-axis ratio a/b.
-        a_over_b: f64,
-    },
 }
 
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), CreepError> {

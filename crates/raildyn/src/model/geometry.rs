@@ -4,6 +4,7 @@
 
 use super::ModelError;
 use crate::config::{Config, ContactModel};
+use crate::contact::elastic::{ElasticProfileContact, StripStiffness};
 use crate::contact::profile_wheelset::{ContactTable, ProfileWheelset, WheelOnRail};
 use crate::contact::{
     Conical, ContactError, ContactGeometry, TreadShape, TwoArc, TwoArcConstants, TwoArcExact,
@@ -150,10 +151,57 @@ pub fn profile_wheelset(config: &Config) -> Result<ProfileWheelset, ContactError
 
 /// The contact table over ±`contact.profile_table_y_max_m` (`model = "profiles"`).
 pub fn profile_table(config: &Config) -> Result<ContactTable, ContactError> {
+    table_of(config, &profile_wheelset(config)?)
+}
+
+fn table_of(config: &Config, ws: &ProfileWheelset) -> Result<ContactTable, ContactError> {
     let c = &config.contact;
     let ys = crate::contact::symmetric_grid(c.profile_table_y_max_m, c.profile_table_step_m)?;
-    ContactTable::new(&profile_wheelset(config)?, &ys)
+    ContactTable::new(ws, &ys)
 }
+
+/// Hertz's strip stiffness of the config's material (`creep.youngs_modulus_pa`,
+/// `creep.poisson_ratio`).
+pub fn strip_stiffness(config: &Config) -> Result<StripStiffness, ContactError> {
+    let (e, nu) = (config.creep.youngs_modulus_pa, config.creep.poisson_ratio);
+    StripStiffness::new(|r| {
+        crate::creep::hertz(1.0, r, 1.0, e, nu)
+            .map(|h| h.approach_m.powf(-1.5))
+            .map_err(|e| e.to_string())
+    })
+}
+
+/// The elastic multi-point contact of the config's profiles.
+pub fn elastic_contact(config: &Config) -> Result<ElasticProfileContact, ContactError> {
+    ElasticProfileContact::new(
+        profile_wheelset(config)?,
+        strip_stiffness(config)?,
+        config.contact.penetration_reduction,
+    )
+}
+
+/// The contact geometry of `contact.model` and, where `contact.normal` makes it elastic, the
+/// elastic contact of the same profiles (one profile wheelset for both).
+pub fn contact_models(config: &Config) -> Result<Geometries, ContactError> {
+    if config.contact.model != ContactModel::Profiles {
+        return Ok((contact_geometry(config)?, None));
+    }
+    let ws = profile_wheelset(config)?;
+    let table: Arc<dyn ContactGeometry> = Arc::new(table_of(config, &ws)?);
+    let elastic = if config.contact.is_elastic() {
+        Some(Arc::new(ElasticProfileContact::new(
+            ws,
+            strip_stiffness(config)?,
+            config.contact.penetration_reduction,
+        )?))
+    } else {
+        None
+    };
+    Ok((table, elastic))
+}
+
+/// A contact geometry and, for elastic contact, the elastic model of the same profiles.
+pub type Geometries = (Arc<dyn ContactGeometry>, Option<Arc<ElasticProfileContact>>);
 
 /// The central constants of the configured geometry: the two-arc pair's closed forms, the
 /// cone's, or for profiles those of its table ([`TwoArcConstants::of_geometry`]).
@@ -187,6 +235,8 @@ struct GeometryKey {
     gauge_m: f64,
     rolling_radius_m: f64,
     contact_half_distance_m: f64,
+    /// The elastic contact's stiffness depends on the material.
+    material: [f64; 2],
 }
 
 impl std::hash::Hash for GeometryKey {
@@ -218,11 +268,12 @@ impl GeometryKey {
             gauge_m: c.track.gauge_m,
             rolling_radius_m: c.wheelset.rolling_radius_m,
             contact_half_distance_m: c.wheelset.contact_half_distance_m,
+            material: [c.creep.youngs_modulus_pa, c.creep.poisson_ratio],
         }
     }
 }
 
-type Built = Result<Arc<dyn ContactGeometry>, ModelError>;
+type Built = Result<Geometries, ModelError>;
 
 /// Builds each distinct profile contact table once, however many configs (and threads) ask for
 /// it: a sweep over the curve radius builds one table, a sweep over the rail inclination one per
@@ -247,10 +298,10 @@ impl GeometryCache {
         Self::default()
     }
 
-    /// The geometry of `config`, built on first request.
+    /// The geometry of `config` (and its elastic contact), built on first request.
     pub fn geometry(&self, config: &Config) -> Built {
         if config.contact.model != ContactModel::Profiles {
-            return contact_geometry(config).map_err(ModelError::from);
+            return contact_models(config).map_err(ModelError::from);
         }
         let cell = self
             .entries
@@ -259,7 +310,7 @@ impl GeometryCache {
             .entry(GeometryKey::of(config))
             .or_default()
             .clone();
-        cell.get_or_init(|| contact_geometry(config).map_err(ModelError::from))
+        cell.get_or_init(|| contact_models(config).map_err(ModelError::from))
             .clone()
     }
 }
@@ -280,20 +331,22 @@ mod tests {
             .with(Param::ContactModel, "profiles")
             .unwrap();
         let cache = GeometryCache::new();
-        let a = cache.geometry(&base).unwrap();
+        let a = cache.geometry(&base).unwrap().0;
         let b = cache
             .geometry(&base.with(Param::TrackCurveRadiusM, 500.0).unwrap())
-            .unwrap();
+            .unwrap()
+            .0;
         let c = cache
             .geometry(&base.with(Param::TrackRailInclinationRad, "1:40").unwrap())
-            .unwrap();
+            .unwrap()
+            .0;
         assert!(Arc::ptr_eq(&a, &b));
         assert!(!Arc::ptr_eq(&a, &c));
         // The analytic geometries are built for each request.
         let d = Config::default();
         assert!(!Arc::ptr_eq(
-            &cache.geometry(&d).unwrap(),
-            &cache.geometry(&d).unwrap()
+            &cache.geometry(&d).unwrap().0,
+            &cache.geometry(&d).unwrap().0
         ));
     }
 }

@@ -25,11 +25,13 @@ mod vehicle;
 
 pub use creep::{ContactMechanics, contact_mechanics, creep_law, creep_model, fastsim, polach};
 pub use geometry::{
-    GeometryCache, constants, contact_geometry, profile_table, profile_wheelset, two_arc,
+    Geometries, GeometryCache, constants, contact_geometry, contact_models, elastic_contact,
+    profile_table, profile_wheelset, strip_stiffness, two_arc,
 };
 pub use vehicle::{bogie_parameters, curve_case, vehicle_parameters, wheelset_inertia};
 
 use crate::config::{CoefficientsFrom, Config};
+use crate::contact::elastic::ElasticProfileContact;
 use crate::contact::flange::FlangeCriterion;
 use crate::contact::{ContactError, ContactGeometry, TwoArcConstants};
 use crate::creep::{CreepCoefficients, CreepError};
@@ -51,11 +53,12 @@ pub enum ModelError {
     Creep(#[from] CreepError),
 }
 
-/// A validated config with its contact geometry.
+/// A validated config with its contact geometry (and its elastic contact, where it is used).
 #[derive(Clone)]
 pub struct Model {
     config: Config,
     geometry: Arc<dyn ContactGeometry>,
+    elastic: Option<Arc<ElasticProfileContact>>,
 }
 
 impl std::fmt::Debug for Model {
@@ -71,20 +74,32 @@ impl Model {
     /// Builds the contact geometry of `config` (validated: [`crate::config::load`] or
     /// [`Config::with`] made it).
     pub fn new(config: Config) -> Result<Self, ModelError> {
-        let geometry = contact_geometry(&config)?;
-        Ok(Self { config, geometry })
+        let (geometry, elastic) = contact_models(&config)?;
+        Ok(Self {
+            config,
+            geometry,
+            elastic,
+        })
     }
 
-    /// `config` with a geometry already built from it (or from a config that differs only in
-    /// what the geometry does not depend on).
-    pub fn with_geometry(config: Config, geometry: Arc<dyn ContactGeometry>) -> Self {
-        Self { config, geometry }
+    /// `config` with the geometry of `other` (built from a config that differs only in what
+    /// the geometry does not depend on).
+    pub fn sharing(config: Config, other: &Model) -> Self {
+        Self {
+            config,
+            geometry: other.geometry.clone(),
+            elastic: other.elastic.clone(),
+        }
     }
 
     /// `config` with its geometry from `cache`.
     pub fn cached(config: Config, cache: &GeometryCache) -> Result<Self, ModelError> {
-        let geometry = cache.geometry(&config)?;
-        Ok(Self { config, geometry })
+        let (geometry, elastic) = cache.geometry(&config)?;
+        Ok(Self {
+            config,
+            geometry,
+            elastic,
+        })
     }
 
     /// The config.
@@ -95,6 +110,11 @@ impl Model {
     /// The contact geometry.
     pub fn geometry(&self) -> &Arc<dyn ContactGeometry> {
         &self.geometry
+    }
+
+    /// The elastic contact, where `contact.normal` makes it elastic.
+    pub fn elastic(&self) -> Option<&Arc<ElasticProfileContact>> {
+        self.elastic.as_ref()
     }
 
     /// The central constants of the geometry ([`constants`]).
@@ -108,6 +128,7 @@ impl Model {
         Ok(BogieModel {
             bogie: bogie_parameters(c),
             geometry: self.geometry.clone(),
+            elastic: self.elastic.clone(),
             creep: creep_model(c)?,
             effects: c.effects,
             flange: FlangeCriterion::with_clearance(c.contact.flangeway_clearance_m),

@@ -4,6 +4,7 @@
 //! A profile is a curve `z(y)` in its file's own frame (after the file's flags and unit factor):
 //! placing wheel and rail on a track comes with the profile contact search (not yet here).
 
+mod curvature_steps;
 pub mod read;
 pub mod s1002;
 pub mod source;
@@ -120,6 +121,7 @@ impl Profile {
 
     /// `(z, dz/dy, d²z/dy²)` at y (the spline's own derivatives, not the curvature of
     /// [`Profile::eval`]).
+    #[inline]
     pub fn derivatives(&self, y: f64) -> Option<(f64, f64, f64)> {
         self.spline.eval(y)
     }

@@ -143,7 +143,7 @@ fn point(
     let model = if parameter.param().shapes_contact_geometry() {
         Model::new(cfg).map_err(|e| e.to_string())?
     } else {
-        Model::with_geometry(cfg, base.geometry().clone())
+        Model::sharing(cfg, base)
     };
     let bogie = model.bogie().map_err(|e| e.to_string())?;
     curving::solve(&bogie, &model.curve_case(), warm)

@@ -103,7 +103,7 @@ fn point(base: &Config, gamma: f64, w: f64, beta: f64, range: (f64, f64)) -> Sta
     };
     let mut cfg = loaded.config().clone();
     cfg.wheelset.load_kg = w;
-    let model = Model::with_geometry(cfg, loaded.geometry().clone());
+    let model = Model::sharing(cfg, &loaded);
     match model
         .centred_contact()
         .map_err(|e| e.to_string())

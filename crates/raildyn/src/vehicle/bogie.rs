@@ -2,6 +2,7 @@
 //! the model the steady-curving equilibrium takes.
 
 use super::{CreepModel, Effects};
+use crate::contact::elastic::ElasticProfileContact;
 use crate::contact::flange::FlangeCriterion;
 use crate::contact::{ContactError, ContactGeometry};
 use std::sync::Arc;
@@ -38,8 +39,13 @@ pub struct BogieParameters {
 pub struct BogieModel {
     /// Bogie, wheelsets and body share.
     pub bogie: BogieParameters,
-    /// Contact geometry of a wheelset (shared: a profile table is built once).
+    /// Contact geometry of a wheelset (shared: a profile table is built once); the rigid
+    /// contact, and the elastic one's starting point.
     pub geometry: Arc<dyn ContactGeometry>,
+    /// The elastic multi-point contact of real profiles, where it is used in place of the rigid
+    /// one: the wheelsets' heights and rolls are then unknowns of the equilibrium and the normal
+    /// loads follow from the interpenetrations.
+    pub elastic: Option<Arc<ElasticProfileContact>>,
     /// Creep law and coefficients.
     pub creep: CreepModel,
     /// Physical effects.
@@ -58,6 +64,7 @@ impl std::fmt::Debug for BogieModel {
             .field("creep", &self.creep)
             .field("effects", &self.effects)
             .field("flange", &self.flange)
+            .field("elastic", &self.elastic.is_some())
             .finish()
     }
 }

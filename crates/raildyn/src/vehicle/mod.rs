@@ -7,12 +7,14 @@ pub mod linear;
 pub mod systems;
 pub mod track;
 pub mod wheelset;
+pub mod wheelset_elastic;
 
 pub use bogie::{BogieModel, BogieParameters};
 pub use effects::Effects;
 pub use systems::{StabilityModel, VehicleParameters};
 pub use track::{CurveCase, GRAVITY_M_S2};
 pub use wheelset::{
-    CoefficientSource, ContactCache, CreepModel, Motion, WheelResult, WheelsetCreepError,
-    WheelsetError, WheelsetForces, WheelsetState, wheelset_forces,
+    CoefficientSource, ContactCache, CreepModel, Motion, WheelForces, WheelResult,
+    WheelsetCreepError, WheelsetError, WheelsetForces, WheelsetState, wheelset_forces,
 };
+pub use wheelset_elastic::{ElasticState, elastic_wheelset_forces};

@@ -16,6 +16,7 @@
 //! tangential, and `η_j = −α/cos δ_j` to first order.
 
 use super::Effects;
+use crate::contact::elastic::MAX_PATCHES;
 use crate::contact::{ContactCurvatures, WheelContact, WheelsetContact};
 use crate::creep::kalker::shear_modulus;
 use crate::creep::{
@@ -89,6 +90,21 @@ pub struct ContactCache {
 }
 
 impl CreepModel {
+    /// Young's modulus (Pa) and Poisson's ratio of wheel and rail.
+    pub fn material(&self) -> (f64, f64) {
+        match self.source {
+            CoefficientSource::Hertz {
+                youngs_modulus_pa,
+                poisson_ratio,
+            }
+            | CoefficientSource::Given {
+                youngs_modulus_pa,
+                poisson_ratio,
+                ..
+            } => (youngs_modulus_pa, poisson_ratio),
+        }
+    }
+
     /// Forces and coefficients at one contact. `curvatures` may be `None` (knife-edge rails) only
     /// with given coefficients and a law that needs no ellipse (linear, Shen–Hedrick–Elkins).
     pub fn forces(
@@ -221,11 +237,93 @@ pub struct WheelResult {
     pub contact: WheelContact,
 }
 
+/// The contact points of one wheel and their forces: one for the rigid contact, a patch each for
+/// the elastic one (up to [`MAX_PATCHES`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelForces {
+    n: usize,
+    points: [Option<WheelResult>; MAX_PATCHES],
+}
+
+impl WheelForces {
+    /// No contact point.
+    pub fn none() -> Self {
+        Self {
+            n: 0,
+            points: [None; MAX_PATCHES],
+        }
+    }
+
+    /// One contact point.
+    pub fn one(r: WheelResult) -> Self {
+        let mut w = Self::none();
+        w.push(r);
+        w
+    }
+
+    /// Adds a contact point (beyond [`MAX_PATCHES`] it is dropped: the contact layer gives no
+    /// more).
+    pub fn push(&mut self, r: WheelResult) {
+        if self.n < MAX_PATCHES {
+            self.points[self.n] = Some(r);
+            self.n += 1;
+        }
+    }
+
+    /// The contact points.
+    pub fn iter(&self) -> impl Iterator<Item = &WheelResult> {
+        self.points[..self.n].iter().flatten()
+    }
+
+    /// Number of contact points.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+
+    /// No contact point: the wheel is off its rail.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+
+    /// Points i and i + 1, mutable.
+    pub(super) fn pair_mut(
+        &mut self,
+        i: usize,
+    ) -> (Option<&mut WheelResult>, Option<&mut WheelResult>) {
+        match self.points.get_mut(i..i + 2) {
+            Some([a, b]) => (a.as_mut(), b.as_mut()),
+            _ => (None, None),
+        }
+    }
+
+    /// The point that carries the largest normal load (the wheel's main contact), if any.
+    pub fn main(&self) -> Option<&WheelResult> {
+        self.iter()
+            .max_by(|a, b| a.normal_force_n.total_cmp(&b.normal_force_n))
+    }
+
+    /// Total force of the rail on the wheel, track frame, N.
+    pub fn force_n(&self) -> [f64; 3] {
+        self.iter().fold([0.0; 3], |a, r| {
+            [
+                a[0] + r.force_n[0],
+                a[1] + r.force_n[1],
+                a[2] + r.force_n[2],
+            ]
+        })
+    }
+
+    /// Total normal load, N.
+    pub fn normal_force_n(&self) -> f64 {
+        self.iter().map(|r| r.normal_force_n).sum()
+    }
+}
+
 /// All contact forces on a wheelset.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelsetForces {
     /// Left and right wheel.
-    pub wheels: [WheelResult; 2],
+    pub wheels: [WheelForces; 2],
     /// Resultant force of the rails, track frame, N.
     pub force_n: [f64; 3],
     /// Resultant moment about the wheelset centre, track frame, N·m.
@@ -246,8 +344,130 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// Creepages and forces of both wheels for the geometry `contact` at `state`; `caches` keep
-/// each wheel's ellipse and coefficients between calls (pass `&mut [None, None]` for none).
+/// The wheelset's motion common to all its contact points: speed, curvature, the axle's
+/// direction, the spin and the angular velocity, the lateral position and the roll.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Kinematics {
+    v: f64,
+    kc: f64,
+    axle: [f64; 3],
+    omega: f64,
+    spin_vec: [f64; 3],
+    y: f64,
+    sp: f64,
+    cp: f64,
+}
+
+impl Kinematics {
+    pub(super) fn new(
+        y: f64,
+        yaw: f64,
+        roll: f64,
+        spin_perturbation: f64,
+        motion: &Motion,
+        r0: f64,
+    ) -> Self {
+        let v = motion.speed_m_s;
+        let kc = motion.curvature_per_m;
+        let (sa, ca) = yaw.sin_cos();
+        let (sp, cp) = roll.sin_cos();
+        let axle = [-sa * cp, ca * cp, sp];
+        let omega = v / r0 * (1.0 + spin_perturbation);
+        Self {
+            v,
+            kc,
+            axle,
+            omega,
+            spin_vec: [omega * axle[0], omega * axle[1], omega * axle[2] + v * kc],
+            y,
+            sp,
+            cp,
+        }
+    }
+}
+
+/// Creepages and forces at one contact point of wheel `sigma` (+1 left, −1 right) carrying
+/// `normal` N (the module documentation has the frames).
+pub(super) fn point_forces(
+    k: &Kinematics,
+    sigma: f64,
+    w: &WheelContact,
+    normal: f64,
+    creep: &CreepModel,
+    effects: Effects,
+    cache: &mut Option<ContactCache>,
+) -> Result<WheelResult, WheelsetCreepError> {
+    let (sd, cd) = w.contact_angle_rad.sin_cos();
+    let n = [0.0, -sigma * sd, cd];
+    let t = [0.0, cd, sigma * sd];
+    // Contact point relative to the wheelset centre (body (x, σe, −r) rolled by ψ).
+    let e = sigma * w.lateral_position_m;
+    let d = [
+        w.longitudinal_position_m,
+        e * k.cp + w.rolling_radius_m * k.sp,
+        e * k.sp - w.rolling_radius_m * k.cp,
+    ];
+    let py = k.y + d[1];
+    let rot = cross(k.axle, d);
+    let slip = [
+        k.v * (1.0 - py * k.kc) + k.omega * rot[0],
+        k.v * d[0] * k.kc + k.omega * rot[1],
+        k.omega * rot[2],
+    ];
+    let phi = if effects.spin_creep {
+        dot(k.spin_vec, n) / k.v
+    } else {
+        0.0
+    };
+    let creepage = [slip[0] / k.v, dot(slip, t) / k.v, phi];
+    let (cf, coefficients) = creep.forces_cached(w.curvatures, normal, creepage, k.v, cache)?;
+    let n_eff = if effects.gravitational_stiffness {
+        n
+    } else {
+        [0.0, 0.0, 1.0]
+    };
+    let f = [
+        cf.fx_n + normal * n_eff[0],
+        cf.fy_n * t[1] + normal * n_eff[1],
+        cf.fy_n * t[2] + normal * n_eff[2],
+    ];
+    let m = cross(d, f);
+    Ok(WheelResult {
+        creepage,
+        creep_forces: cf,
+        normal_force_n: normal,
+        force_n: f,
+        moment_n_m: [
+            m[0] + cf.mz_n_m * n[0],
+            m[1] + cf.mz_n_m * n[1],
+            m[2] + cf.mz_n_m * n[2],
+        ],
+        coefficients,
+        contact: *w,
+    })
+}
+
+/// The resultants of both wheels' contact points.
+pub(super) fn resultants(wheels: [WheelForces; 2], k: &Kinematics) -> WheelsetForces {
+    let mut force = [0.0; 3];
+    let mut moment = [0.0; 3];
+    for w in wheels.iter().flat_map(|w| w.iter()) {
+        for i in 0..3 {
+            force[i] += w.force_n[i];
+            moment[i] += w.moment_n_m[i];
+        }
+    }
+    WheelsetForces {
+        wheels,
+        force_n: force,
+        moment_n_m: moment,
+        axle_moment_n_m: dot(moment, k.axle),
+    }
+}
+
+/// Creepages and forces of both wheels for the rigid geometry `contact` at `state` (one contact
+/// point per wheel, its normal load given); `caches` keep each wheel's ellipse and coefficients
+/// between calls (pass `&mut [None, None]` for none).
 pub fn wheelset_forces(
     contact: &WheelsetContact,
     state: &WheelsetState,
@@ -257,87 +477,35 @@ pub fn wheelset_forces(
     effects: Effects,
     caches: &mut [Option<ContactCache>; 2],
 ) -> Result<WheelsetForces, WheelsetError> {
-    let v = motion.speed_m_s;
-    let kc = motion.curvature_per_m;
-    let (sa, ca) = state.yaw_rad.sin_cos();
-    let (sp, cp) = contact.roll_rad.sin_cos();
-    let axle = [-sa * cp, ca * cp, sp];
-    let omega = v / rolling_radius_m * (1.0 + state.spin_perturbation);
-    let spin_vec = [omega * axle[0], omega * axle[1], omega * axle[2] + v * kc];
-    let mut wheel = |j: usize| -> Result<WheelResult, WheelsetError> {
+    let k = Kinematics::new(
+        state.y_m,
+        state.yaw_rad,
+        contact.roll_rad,
+        state.spin_perturbation,
+        motion,
+        rolling_radius_m,
+    );
+    let mut wheel = |j: usize| -> Result<WheelForces, WheelsetError> {
         let (sigma, w, name) = if j == 0 {
             (1.0, &contact.left, "left")
         } else {
             (-1.0, &contact.right, "right")
         };
-        let normal = state.normal_n[j];
-        let (sd, cd) = w.contact_angle_rad.sin_cos();
-        let n = [0.0, -sigma * sd, cd];
-        let t = [0.0, cd, sigma * sd];
-        // Contact point relative to the wheelset centre (body (x, σe, −r) rolled by ψ).
-        let e = sigma * w.lateral_position_m;
-        let d = [
-            w.longitudinal_position_m,
-            e * cp + w.rolling_radius_m * sp,
-            e * sp - w.rolling_radius_m * cp,
-        ];
-        let py = state.y_m + d[1];
-        let rot = cross(axle, d);
-        let slip = [
-            v * (1.0 - py * kc) + omega * rot[0],
-            v * d[0] * kc + omega * rot[1],
-            omega * rot[2],
-        ];
-        let phi = if effects.spin_creep {
-            dot(spin_vec, n) / v
-        } else {
-            0.0
-        };
-        let creepage = [slip[0] / v, dot(slip, t) / v, phi];
-        let (cf, coefficients) = creep
-            .forces_cached(w.curvatures, normal, creepage, v, &mut caches[j])
-            .map_err(|source| WheelsetError::Creep {
-                wheel: name,
-                source,
-            })?;
-        let n_eff = if effects.gravitational_stiffness {
-            n
-        } else {
-            [0.0, 0.0, 1.0]
-        };
-        let f = [
-            cf.fx_n + normal * n_eff[0],
-            cf.fy_n * t[1] + normal * n_eff[1],
-            cf.fy_n * t[2] + normal * n_eff[2],
-        ];
-        let m = cross(d, f);
-        Ok(WheelResult {
-            creepage,
-            creep_forces: cf,
-            normal_force_n: normal,
-            force_n: f,
-            moment_n_m: [
-                m[0] + cf.mz_n_m * n[0],
-                m[1] + cf.mz_n_m * n[1],
-                m[2] + cf.mz_n_m * n[2],
-            ],
-            coefficients,
-            contact: *w,
+        point_forces(
+            &k,
+            sigma,
+            w,
+            state.normal_n[j],
+            creep,
+            effects,
+            &mut caches[j],
+        )
+        .map(WheelForces::one)
+        .map_err(|source| WheelsetError::Creep {
+            wheel: name,
+            source,
         })
     };
-    let (left, right) = (wheel(0)?, wheel(1)?);
-    let mut force = [0.0; 3];
-    let mut moment = [0.0; 3];
-    for w in [&left, &right] {
-        for k in 0..3 {
-            force[k] += w.force_n[k];
-            moment[k] += w.moment_n_m[k];
-        }
-    }
-    Ok(WheelsetForces {
-        wheels: [left, right],
-        force_n: force,
-        moment_n_m: moment,
-        axle_moment_n_m: dot(moment, axle),
-    })
+    let wheels = [wheel(0)?, wheel(1)?];
+    Ok(resultants(wheels, &k))
 }

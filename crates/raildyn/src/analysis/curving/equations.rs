@@ -10,10 +10,13 @@
 //! (forces over the axle load, moments over axle load × e0).
 
 use super::CurvingError;
+use crate::contact::elastic::{WheelPatches, WheelsetPose};
 use crate::numerics::newton::NewtonSystem;
 use crate::vehicle::{
-    BogieModel, ContactCache, Motion, WheelsetForces, WheelsetState, wheelset_forces,
+    BogieModel, ContactCache, ElasticState, Motion, WheelsetForces, WheelsetState,
+    elastic_wheelset_forces, wheelset_forces,
 };
+use std::cell::RefCell;
 
 /// Number of unknowns (and equations).
 pub(super) const N_UNKNOWNS: usize = 12;
@@ -32,10 +35,14 @@ pub(super) mod index {
     pub const YAW: usize = 1;
     /// Spin perturbation `ω_i`.
     pub const SPIN: usize = 2;
-    /// Left normal force over half the axle load.
+    /// Rigid contact: the left normal force over half the axle load.
     pub const NORMAL_LEFT: usize = 3;
-    /// Right normal force over half the axle load.
+    /// Rigid contact: the right normal force over half the axle load.
     pub const NORMAL_RIGHT: usize = 4;
+    /// Elastic contact: the centre height z, m (relative to the rigid centred contact).
+    pub const HEIGHT: usize = 3;
+    /// Elastic contact: the roll ψ, rad.
+    pub const ROLL: usize = 4;
 
     /// The first unknown of wheelset `i` (0 leading, 1 trailing).
     pub const fn wheelset(i: usize) -> usize {
@@ -50,7 +57,8 @@ pub(super) struct Unknowns {
     pub bogie_lateral_m: f64,
     /// `α_b`, rad.
     pub bogie_yaw_rad: f64,
-    /// Leading, trailing: `[y, α, ω, N1/(W/2), N2/(W/2)]` (indexes in [`index`]).
+    /// Leading, trailing: `[y, α, ω, N1/(W/2), N2/(W/2)]`, or `[y, α, ω, z, ψ]` in elastic
+    /// contact (indexes in [`index`]).
     pub wheelsets: [[f64; index::PER_WHEELSET]; 2],
 }
 
@@ -69,14 +77,15 @@ impl Unknowns {
     }
 
     /// The start of a cold solve: the bogie centred and unyawed, both wheelsets at lateral `y`
-    /// with the static normal forces `n` (scaled).
-    pub fn start(y: f64, n: f64) -> [f64; N_UNKNOWNS] {
+    /// with `(a, b)` in the last two unknowns (the static normal forces, scaled, or the elastic
+    /// contact's height and roll).
+    pub fn start(y: f64, a: f64, b: f64) -> [f64; N_UNKNOWNS] {
         let mut u = [0.0; N_UNKNOWNS];
         for i in 0..2 {
             let s = index::wheelset(i);
             u[s + index::LATERAL] = y;
-            u[s + index::NORMAL_LEFT] = n;
-            u[s + index::NORMAL_RIGHT] = n;
+            u[s + index::NORMAL_LEFT] = a;
+            u[s + index::NORMAL_RIGHT] = b;
         }
         u
     }
@@ -111,6 +120,8 @@ pub(super) struct WheelsetEval {
     pub caches: [Option<ContactCache>; 2],
     /// The wheel–rail forces.
     pub forces: WheelsetForces,
+    /// The patches of the elastic contact (left, right); `None` for the rigid one.
+    pub patches: Option<[WheelPatches; 2]>,
     /// Lateral force of the primary suspension on the wheelset, N.
     pub primary_lateral_n: f64,
     /// Yaw moment of the primary suspension on the wheelset, N·m.
@@ -126,6 +137,8 @@ pub(super) struct Equations<'a> {
     /// The same on the bogie with its share of the body, N.
     pub bogie_centrifugal_n: f64,
     pub scales: Scales,
+    /// Scratch of the elastic contact's gap scans.
+    pub gaps: RefCell<crate::contact::elastic::ElasticScratch>,
 }
 
 impl Equations<'_> {
@@ -136,7 +149,20 @@ impl Equations<'_> {
         i: usize,
         w: [f64; index::PER_WHEELSET],
         bogie: [f64; 2],
+        caches: [Option<ContactCache>; 2],
+    ) -> Result<WheelsetEval, CurvingError> {
+        self.wheelset_with(i, w, bogie, caches, None)
+    }
+
+    /// [`Equations::wheelset`] with the elastic contact's patches given (`known`: those of the
+    /// same y, z and roll; the yaw moves them longitudinally alone, `WheelPatches::with_yaw`).
+    pub fn wheelset_with(
+        &self,
+        i: usize,
+        w: [f64; index::PER_WHEELSET],
+        bogie: [f64; 2],
         mut caches: [Option<ContactCache>; 2],
+        known: Option<&[WheelPatches; 2]>,
     ) -> Result<WheelsetEval, CurvingError> {
         let p = &self.model.bogie;
         let sc = &self.scales;
@@ -147,36 +173,73 @@ impl Equations<'_> {
         };
         let kc = self.motion.curvature_per_m;
         let (y, yaw) = (w[index::LATERAL], w[index::YAW]);
-        let contact =
-            self.model
-                .geometry
-                .evaluate(y, yaw)
-                .map_err(|source| CurvingError::Geometry {
-                    wheelset: i + 1,
-                    source,
-                })?;
-        let state = WheelsetState {
-            y_m: y,
-            yaw_rad: yaw,
-            spin_perturbation: w[index::SPIN],
-            normal_n: [
-                w[index::NORMAL_LEFT] * sc.normal,
-                w[index::NORMAL_RIGHT] * sc.normal,
-            ],
-        };
-        let forces = wheelset_forces(
-            &contact,
-            &state,
-            &self.motion,
-            p.rolling_radius_m,
-            &self.model.creep,
-            self.model.effects,
-            &mut caches,
-        )
-        .map_err(|source| CurvingError::Contact {
+        let geometry = |source| CurvingError::Geometry {
             wheelset: i + 1,
             source,
-        })?;
+        };
+        let contact_error = |source| CurvingError::Contact {
+            wheelset: i + 1,
+            source,
+        };
+        let (forces, patches) = match &self.model.elastic {
+            Some(elastic) => {
+                let pose = WheelsetPose {
+                    y_m: y,
+                    z_m: w[index::HEIGHT],
+                    roll_rad: w[index::ROLL],
+                    yaw_rad: yaw,
+                };
+                let patches = match known {
+                    Some([l, r]) => [l.with_yaw(1.0, yaw), r.with_yaw(-1.0, yaw)],
+                    None => {
+                        let mut gaps = self.gaps.borrow_mut();
+                        [
+                            elastic.wheel(1.0, &pose, &mut gaps).map_err(geometry)?,
+                            elastic.wheel(-1.0, &pose, &mut gaps).map_err(geometry)?,
+                        ]
+                    }
+                };
+                let state = ElasticState {
+                    y_m: y,
+                    yaw_rad: yaw,
+                    roll_rad: w[index::ROLL],
+                    spin_perturbation: w[index::SPIN],
+                };
+                let forces = elastic_wheelset_forces(
+                    [&patches[0], &patches[1]],
+                    &state,
+                    &self.motion,
+                    p.rolling_radius_m,
+                    &self.model.creep,
+                    self.model.effects,
+                )
+                .map_err(contact_error)?;
+                (forces, Some(patches))
+            }
+            None => {
+                let contact = self.model.geometry.evaluate(y, yaw).map_err(geometry)?;
+                let state = WheelsetState {
+                    y_m: y,
+                    yaw_rad: yaw,
+                    spin_perturbation: w[index::SPIN],
+                    normal_n: [
+                        w[index::NORMAL_LEFT] * sc.normal,
+                        w[index::NORMAL_RIGHT] * sc.normal,
+                    ],
+                };
+                let forces = wheelset_forces(
+                    &contact,
+                    &state,
+                    &self.motion,
+                    p.rolling_radius_m,
+                    &self.model.creep,
+                    self.model.effects,
+                    &mut caches,
+                )
+                .map_err(contact_error)?;
+                (forces, None)
+            }
+        };
         // Primary springs: the wheelset against its seat on the frame (eq. 11), the seat's
         // offset from the chord `x²/(2Rc)` and its yaw `x/Rc` relative to the local track.
         let dy = y + 0.5 * x * x * kc - bogie[0] - bogie[1] * x;
@@ -194,6 +257,7 @@ impl Equations<'_> {
             residual,
             caches,
             forces,
+            patches,
             primary_lateral_n,
             primary_yaw_n_m,
         })
@@ -259,12 +323,20 @@ impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
             let xi = if i == 0 { a } else { -a };
             let row0 = wheelset(i);
             let own0 = x.wheelsets[i];
+            let elastic = self.model.elastic.is_some();
             for k in 0..PER_WHEELSET {
-                let typical = if k >= NORMAL_LEFT { 1.0 } else { 1e-3 };
+                // Scaled normal forces are of order 1; lengths, angles, spins of order 1e-3.
+                let typical = if k >= NORMAL_LEFT && !elastic {
+                    1.0
+                } else {
+                    1e-3
+                };
                 let h = 1e-7 * own0[k].abs().max(typical);
                 let mut v = own0;
                 v[k] += h;
-                let e = self.wheelset(i, v, bogie, ev.caches)?;
+                // The yaw and the spin leave the elastic contact's patches as they are.
+                let known = ev.patches.as_ref().filter(|_| k == YAW || k == SPIN);
+                let e = self.wheelset_with(i, v, bogie, ev.caches, known)?;
                 for r in 0..PER_WHEELSET {
                     j[row0 + r][row0 + k] = (e.residual[r] - ev.residual[r]) / h;
                 }

@@ -22,6 +22,7 @@ use crate::contact::ContactError;
 use crate::invalid::InvalidInput;
 use crate::numerics::newton::{self, NewtonFailure, NewtonOptions};
 use crate::vehicle::{Motion, WheelsetError};
+use continuation::Path;
 use equations::{Equations, N_UNKNOWNS, Scales, Unknowns, index};
 
 /// A wheelset whose last iterate lies this close to a jump of the contact point is taken to
@@ -138,32 +139,43 @@ pub enum CurvingError {
 /// Solves the equilibrium of `model` in `case`, starting from `warm` if given (else from the
 /// pure-rolling offset).
 ///
-/// On a geometry with jumps of the contact point (real profiles), a cold solve that fails is
-/// retried by continuation: the curve's curvature and cant scaled by t from near 0 (straight
-/// track, the centred wheelset) up to 1, each step warm-started from the last, the step halved
-/// where Newton fails. A wheelset whose equilibrium reaches a jump on the way stops it there
-/// ([`CurvingError::AtContactJumpFrom`], with the radius reached): beyond, its equilibrium needs
-/// two contact points on a wheel.
+/// A cold solve that fails on real profiles (a rigid table with jumps of the contact point, or
+/// the elastic contact) is retried by continuation: the curve's curvature and cant scaled by t
+/// from near 0 (straight track, the centred wheelset) up to 1, each step warm-started from the
+/// last, the step halved where Newton fails; with the elastic contact then also the speed raised
+/// from the balanced one. A wheelset of the rigid contact whose equilibrium reaches a jump on the
+/// way stops it there ([`CurvingError::AtContactJumpFrom`], with the radius reached): beyond,
+/// its equilibrium needs two contact points on a wheel.
 pub fn solve(
     model: &BogieModel,
     case: &CurveCase,
     warm: Option<&CurvingState>,
 ) -> Result<CurvingResult, CurvingError> {
+    // A state of the other kind of contact does not start this one.
+    let warm = warm.filter(|s| s.elastic == model.elastic.is_some());
     let direct = solve_direct(model, case, warm);
-    match &direct {
-        Err(
-            CurvingError::NoConvergence { .. }
+    let retry = matches!(
+        &direct,
+        Err(CurvingError::NoConvergence { .. }
             | CurvingError::OffTread { .. }
-            | CurvingError::AtContactJump { .. },
-        ) if warm.is_none() && !model.geometry.jumps_m().is_empty() => {
-            match continuation::solve(model, case) {
-                Ok(r) => Ok(r),
-                Err(e @ CurvingError::AtContactJumpFrom { .. }) => Err(e),
-                Err(_) => direct,
-            }
-        }
-        _ => direct,
+            | CurvingError::AtContactJump { .. })
+    );
+    // Rigid contact retries where the table has jumps (the equilibrium may lie past one), the
+    // elastic one always.
+    if !retry || (model.elastic.is_none() && model.geometry.jumps_m().is_empty()) {
+        return direct;
     }
+    match continuation::solve(model, case, Path::Curvature) {
+        Ok(r) => return Ok(r),
+        Err(e @ CurvingError::AtContactJumpFrom { .. }) => return Err(e),
+        Err(_) => {}
+    }
+    if model.elastic.is_some() {
+        if let Ok(r) = continuation::solve(model, case, Path::Speed) {
+            return Ok(r);
+        }
+    }
+    direct
 }
 
 fn check(case: &CurveCase) -> Result<(), CurvingError> {
@@ -232,6 +244,7 @@ fn solve_direct(
     };
     let scales = Scales::of(model);
     let equations = Equations {
+        gaps: std::cell::RefCell::new(Default::default()),
         model,
         motion,
         // Centrifugal loads, lateral components (outward is −y in a left-hand curve).
@@ -239,10 +252,9 @@ fn solve_direct(
         bogie_centrifugal_n: -sign * (p.bogie_mass_kg + p.body_share_kg) * aq,
         scales,
     };
-    let n0 = p.axle_load_n * 0.5 / scales.normal;
     let u0 = match warm {
-        Some(s) => s.0,
-        None => Unknowns::start(start, n0),
+        Some(s) => s.u,
+        None => cold_start(model, start, &scales)?,
     };
     match newton::solve(&equations, u0, &NEWTON) {
         Ok(s) => result::assemble(
@@ -280,6 +292,39 @@ fn solve_direct(
     }
 }
 
+/// The start of a cold solve from lateral `y`: the static normal forces for the rigid contact;
+/// for the elastic one the rigid contact's height and roll at `y`, the wheels sunk by the Hertz
+/// approach of the static wheel load at the rigid contact's curvatures.
+fn cold_start(
+    model: &BogieModel,
+    y: f64,
+    scales: &Scales,
+) -> Result<[f64; N_UNKNOWNS], CurvingError> {
+    let p = &model.bogie;
+    if model.elastic.is_none() {
+        let n0 = p.axle_load_n * 0.5 / scales.normal;
+        return Ok(Unknowns::start(y, n0, n0));
+    }
+    let c = model
+        .geometry
+        .evaluate(y, 0.0)
+        .map_err(|source| CurvingError::Geometry {
+            wheelset: 1,
+            source,
+        })?;
+    let (e, nu) = model.creep.material();
+    let delta = c.left.contact_angle_rad;
+    let sink = c
+        .left
+        .curvatures
+        .and_then(|k| {
+            let n = (0.5 * p.axle_load_n / delta.cos()).max(1.0);
+            crate::creep::hertz(k.a_per_m(), k.b_per_m().max(1e-2 * k.a_per_m()), n, e, nu).ok()
+        })
+        .map_or(5e-5, |h| h.approach_m / delta.cos());
+    Ok(Unknowns::start(y, c.centre_height_m - sink, c.roll_rad))
+}
+
 /// The failure at the last iterate `u`: at a jump of the contact point if a wheelset sits within
 /// [`AT_JUMP_M`] of one (there the equilibrium needs two contact points per wheel), else a stalled
 /// line search.
@@ -289,7 +334,12 @@ fn no_convergence(
     residual: f64,
     u: &[f64; N_UNKNOWNS],
 ) -> CurvingError {
-    let jumps = model.geometry.jumps_m();
+    // Jumps of the rigid contact stop only the rigid equilibrium.
+    let jumps = if model.elastic.is_some() {
+        Vec::new()
+    } else {
+        model.geometry.jumps_m()
+    };
     for wheelset in [1, 2] {
         let y = u[index::wheelset(wheelset - 1) + index::LATERAL];
         if let Some(jump) = nearest_jump(&jumps, y) {

@@ -2,13 +2,19 @@
 
 use super::CurvingError;
 use super::equations::{N_UNKNOWNS, Unknowns, WheelsetEval, index};
+use crate::contact::elastic::WheelPatches;
 use crate::numerics::newton::NewtonStats;
-use crate::vehicle::{BogieModel, CurveCase, WheelResult};
+use crate::vehicle::{BogieModel, CurveCase, WheelForces, WheelResult};
 use serde::Serialize;
 
 /// The unknowns of a solution, for warm starts along a sweep.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CurvingState(pub(super) [f64; N_UNKNOWNS]);
+pub struct CurvingState {
+    pub(super) u: [f64; N_UNKNOWNS],
+    /// The unknowns are those of the elastic contact (heights and rolls in place of normal
+    /// forces): a state warm-starts only a solve of the same kind.
+    pub(super) elastic: bool,
+}
 
 /// Creepages in the contact frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -32,8 +38,35 @@ pub struct WheelContactSummary {
     pub lateral_position_m: f64,
 }
 
-/// One wheel of a curving solution.
+/// One contact patch of a wheel in elastic contact.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CurvingPatch {
+    /// S on the wheel profile (UIC 519 frame, from the tape circle), the load-weighted point, m.
+    pub wheel_position_m: f64,
+    /// s of it on the rail profile (its local inclined frame), m.
+    pub rail_position_m: f64,
+    /// Contact position and angle.
+    pub contact: WheelContactSummary,
+    /// Normal force, N.
+    pub normal_force_n: f64,
+    /// The largest interpenetration, m.
+    pub interpenetration_m: f64,
+    /// Extent across the wheel, m.
+    pub width_m: f64,
+    /// Creepages.
+    pub creepage: Creepages,
+    /// Creep forces in the contact frame, N, and spin moment, N·m.
+    pub creep_forces: crate::creep::CreepForces,
+    /// Lateral force of the rail on the wheel at this patch, track frame (+y left), N.
+    pub lateral_force_n: f64,
+    /// Vertical force of the rail on the wheel at this patch, N.
+    pub vertical_force_n: f64,
+    /// Wear number `Tγ = |Fx·ξ| + |Fy·η|` of the patch, N.
+    pub t_gamma_n: f64,
+}
+
+/// One wheel of a curving solution.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CurvingWheel {
     /// "left" or "right".
     pub side: &'static str,
@@ -54,10 +87,20 @@ pub struct CurvingWheel {
     pub t_gamma_n: f64,
     /// Contact position.
     pub contact: WheelContactSummary,
+    /// Nadal's limit of Y/Q for the flange contact, `(tan γ − μ)/(1 + μ·tan γ)` with γ the
+    /// wheel's largest contact angle, where that is a flange contact (above 0.5 rad); the
+    /// derailment quotient Y/Q must stay below it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub nadal_limit: Option<f64>,
+    /// The patches of the elastic contact (empty for the rigid one, whose single contact is the
+    /// wheel's). The wheel's creepages, creep forces and contact are then those of its patch
+    /// with the largest normal force; its forces, Y/Q and Tγ those of all patches together.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub patches: Vec<CurvingPatch>,
 }
 
 /// One wheelset of a curving solution.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CurvingWheelset {
     /// `y_i`, lateral displacement from the local track centreline (+ to the left), m.
     pub lateral_m: f64,
@@ -76,6 +119,21 @@ pub struct CurvingWheelset {
     pub spin_perturbation: f64,
     /// Lateral force of the primary suspension on the wheelset, N.
     pub primary_lateral_force_n: f64,
+    /// Yaw moment of the primary suspension on the wheelset, N·m.
+    pub primary_yaw_moment_n_m: f64,
+    /// Yaw moment of the wheel–rail forces on the wheelset about its centre, N·m (with the
+    /// primary one it balances: steady curving has no yaw inertia).
+    pub wheel_rail_yaw_moment_n_m: f64,
+    /// ΣY: the lateral force of the wheelset on the track (both wheels), positive outward, N.
+    pub sum_y_outward_n: f64,
+    /// Prud'homme's limit of ΣY, `10 kN + P/3` with P the static axle load, N.
+    pub prudhomme_limit_n: f64,
+    /// Centre height relative to the rigid centred contact (elastic contact), m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub centre_height_m: Option<f64>,
+    /// Roll (elastic contact), rad.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub roll_rad: Option<f64>,
     /// Left and right wheel.
     pub wheels: [CurvingWheel; 2],
 }
@@ -112,6 +170,10 @@ pub struct CurvingResult {
     pub bogie: CurvingBogie,
     /// Car body lateral displacement relative to the bogie, `M̄·a_q/(4K̄y)` (eq. 12), signed, m.
     pub car_body_lateral_rel_bogie_m: f64,
+    /// What the solution should not be trusted for, in words (the CLI prints them to standard
+    /// error): creep forces beyond friction (the linear law does not saturate).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
     /// Unknowns, for a warm start.
     #[serde(skip)]
     pub state: CurvingState,
@@ -133,47 +195,127 @@ pub(super) struct Solved<'a> {
     pub sign: f64,
 }
 
+fn summary(w: &WheelResult) -> WheelContactSummary {
+    WheelContactSummary {
+        rolling_radius_m: w.contact.rolling_radius_m,
+        contact_angle_rad: w.contact.contact_angle_rad,
+        lateral_position_m: w.contact.lateral_position_m,
+    }
+}
+
+fn creepages(w: &WheelResult) -> Creepages {
+    Creepages {
+        xi: w.creepage[0],
+        eta: w.creepage[1],
+        phi_per_m: w.creepage[2],
+    }
+}
+
+fn t_gamma(w: &WheelResult) -> f64 {
+    (w.creep_forces.fx_n * w.creepage[0]).abs() + (w.creep_forces.fy_n * w.creepage[1]).abs()
+}
+
 /// One wheel of the solution, or the wheel that lifted off.
 fn wheel(
     model: &BogieModel,
     wheelset: usize,
     j: usize,
-    w: &WheelResult,
+    w: &WheelForces,
+    patches: Option<&WheelPatches>,
 ) -> Result<CurvingWheel, CurvingError> {
     let (sigma, side) = if j == 0 {
         (1.0, "left")
     } else {
         (-1.0, "right")
     };
-    if model.bogie.axle_load_n > 0.0 && w.normal_force_n <= 0.0 {
-        return Err(CurvingError::WheelLift {
-            wheelset: wheelset + 1,
-            wheel: side,
-            normal_n: w.normal_force_n,
-        });
+    let normal = w.normal_force_n();
+    let lift = CurvingError::WheelLift {
+        wheelset: wheelset + 1,
+        wheel: side,
+        normal_n: normal,
+    };
+    if model.bogie.axle_load_n > 0.0 && normal <= 0.0 {
+        return Err(lift);
     }
-    let q = w.force_n[2];
-    let y = -sigma * w.force_n[1];
+    let Some(main) = w.main() else {
+        return Err(lift);
+    };
+    let f = w.force_n();
+    let q = f[2];
+    let y = -sigma * f[1];
+    let steepest = w
+        .iter()
+        .map(|r| r.contact.contact_angle_rad)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let mu = model.creep.friction;
+    let nadal_limit = (steepest > model.flange.contact_angle_rad).then(|| {
+        let t = steepest.tan();
+        (t - mu) / (1.0 + mu * t)
+    });
+    let patches = match patches {
+        Some(p) => p
+            .iter()
+            .zip(w.iter())
+            .map(|(geom, r)| CurvingPatch {
+                wheel_position_m: geom.wheel_position_m,
+                rail_position_m: geom.rail_position_m,
+                contact: summary(r),
+                normal_force_n: r.normal_force_n,
+                interpenetration_m: geom.interpenetration_m,
+                width_m: geom.width_m,
+                creepage: creepages(r),
+                creep_forces: r.creep_forces,
+                lateral_force_n: r.force_n[1],
+                vertical_force_n: r.force_n[2],
+                t_gamma_n: t_gamma(r),
+            })
+            .collect(),
+        None => Vec::new(),
+    };
     Ok(CurvingWheel {
         side,
-        creepage: Creepages {
-            xi: w.creepage[0],
-            eta: w.creepage[1],
-            phi_per_m: w.creepage[2],
-        },
-        creep_forces: w.creep_forces,
-        normal_force_n: w.normal_force_n,
-        lateral_force_n: w.force_n[1],
+        creepage: creepages(main),
+        creep_forces: main.creep_forces,
+        normal_force_n: normal,
+        lateral_force_n: f[1],
         vertical_force_n: q,
         y_over_q: if q != 0.0 { y / q } else { f64::NAN },
-        t_gamma_n: (w.creep_forces.fx_n * w.creepage[0]).abs()
-            + (w.creep_forces.fy_n * w.creepage[1]).abs(),
-        contact: WheelContactSummary {
-            rolling_radius_m: w.contact.rolling_radius_m,
-            contact_angle_rad: w.contact.contact_angle_rad,
-            lateral_position_m: w.contact.lateral_position_m,
-        },
+        t_gamma_n: w.iter().map(t_gamma).sum(),
+        contact: summary(main),
+        nadal_limit,
+        patches,
     })
+}
+
+/// A warning where a wheel's tangential creep force exceeds μ times its normal force (by more
+/// than 0.1 %), naming the wheels: possible only with a law that does not saturate.
+fn beyond_friction(model: &BogieModel, evals: &[WheelsetEval; 2]) -> Vec<String> {
+    let mu = model.creep.friction;
+    let mut wheels = Vec::new();
+    for (i, ev) in evals.iter().enumerate() {
+        for (j, w) in ev.forces.wheels.iter().enumerate() {
+            let ratio = w
+                .iter()
+                .filter(|r| r.normal_force_n > 0.0)
+                .map(|r| r.creep_forces.tangential_n() / (mu * r.normal_force_n))
+                .fold(0.0f64, f64::max);
+            if ratio > 1.001 {
+                wheels.push(format!(
+                    "{} {} {ratio:.2}",
+                    if i == 0 { "leading" } else { "trailing" },
+                    if j == 0 { "left" } else { "right" },
+                ));
+            }
+        }
+    }
+    if wheels.is_empty() {
+        return Vec::new();
+    }
+    vec![format!(
+        "creep forces beyond friction (× μN, μ = {mu}): {}; the {} creep law does not saturate, and this curve asks more adhesion of those wheels than they have: a saturating law (creep.law = \"polach\", \"fastsim\" or \"shen-hedrick-elkins\") gives their forces",
+        wheels.join(", "),
+        model.creep.law.name(),
+    )]
 }
 
 /// The result of a converged solve, or the wheel that lifted off in it.
@@ -193,7 +335,14 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
         let o = x.wheelsets[i];
         let (y, yaw) = (o[index::LATERAL], o[index::YAW]);
         let rel = y - y0;
-        let angles = ev.forces.wheels.map(|w| w.contact.contact_angle_rad);
+        // The steepest contact of each wheel.
+        let angles = ev.forces.wheels.map(|w| {
+            w.iter()
+                .map(|r| r.contact.contact_angle_rad)
+                .fold(f64::NEG_INFINITY, f64::max)
+        });
+        let elastic = ev.patches.is_some();
+        let lateral = ev.forces.wheels[0].force_n()[1] + ev.forces.wheels[1].force_n()[1];
         Ok(CurvingWheelset {
             lateral_m: y,
             lateral_rel_pure_rolling_m: rel,
@@ -203,13 +352,33 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
             flange_contact: model.flange.touches(y, angles),
             spin_perturbation: o[index::SPIN],
             primary_lateral_force_n: ev.primary_lateral_n,
+            primary_yaw_moment_n_m: ev.primary_yaw_n_m,
+            wheel_rail_yaw_moment_n_m: ev.forces.moment_n_m[2],
+            sum_y_outward_n: sign * lateral,
+            prudhomme_limit_n: 10e3 + model.bogie.axle_load_n / 3.0,
+            centre_height_m: elastic.then_some(o[index::HEIGHT]),
+            roll_rad: elastic.then_some(o[index::ROLL]),
             wheels: [
-                wheel(model, i, 0, &ev.forces.wheels[0])?,
-                wheel(model, i, 1, &ev.forces.wheels[1])?,
+                wheel(
+                    model,
+                    i,
+                    0,
+                    &ev.forces.wheels[0],
+                    ev.patches.as_ref().map(|p| &p[0]),
+                )?,
+                wheel(
+                    model,
+                    i,
+                    1,
+                    &ev.forces.wheels[1],
+                    ev.patches.as_ref().map(|p| &p[1]),
+                )?,
             ],
         })
     };
     let ky_body = model.bogie.secondary_lateral_n_m;
+    let wheelsets = [wheelset(0, &evals[0])?, wheelset(1, &evals[1])?];
+    let warnings = beyond_friction(model, &evals);
     Ok(CurvingResult {
         converged: true,
         iterations: newton.iterations,
@@ -218,7 +387,8 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
         equivalent_conicity: gamma,
         uncompensated_acceleration_m_s2: aq,
         cant_m: case.cant_m,
-        wheelsets: [wheelset(0, &evals[0])?, wheelset(1, &evals[1])?],
+        wheelsets,
+        warnings,
         bogie: CurvingBogie {
             yaw_rad: x.bogie_yaw_rad,
             lateral_m: x.bogie_lateral_m,
@@ -228,7 +398,10 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
         } else {
             f64::NAN
         },
-        state: CurvingState(u),
+        state: CurvingState {
+            u,
+            elastic: model.elastic.is_some(),
+        },
         newton,
     })
 }

@@ -1,0 +1,541 @@
+//! The numerical core of the elastic contact (docs/model.md §12.2): the interpenetration of one
+//! wheel with its rail on strips fixed along the wheel, and its integrals over the pieces that
+//! are contact patches.
+//!
+//! The wheel is cut into strips [`STRIP_M`] apart, at fixed points of its profile coordinate S.
+//! At each point the vertical interpenetration `h = −(g + z)·ρ` (g the gap of `profile_gap`, ρ the
+//! penetration reduction), its slope along S and the direction of the rail's normal are
+//! evaluated once; between two points h is the cubic Hermite interpolant of those values and
+//! slopes (exact for a cubic gap), its zeros, peaks and valleys found on that cubic, and the
+//! integrals `∫c·h dS`, `∫c·h·S dS`, `∫c·h·(sin δ, cos δ) dS` over its wet part taken by 3-point
+//! Gauss–Legendre (the normal's components linear between the points). The strip stiffness c of
+//! an interval is Hertz's for the mean curvatures of wheel and rail over it — exactly the change
+//! of `sin θ` (θ the profile's slope angle) across it over its length: the profiles' arcs meet
+//! with a step in curvature, and a mean over the moving interval keeps c continuous in the pose
+//! where a point value would jump as a junction of the rail passes a point.
+//! Everything is continuous in the pose: a zero crossing a point, a peak growing out of a flat
+//! stretch, a valley moving between intervals change the integrals smoothly.
+//!
+//! Blocks of [`BLOCK`] points whose interpenetration is negative everywhere (a lower bound of the
+//! gap from the block's extent and the highest rail under it) are skipped unevaluated.
+
+use super::elastic_interval::Interval;
+use super::profile_wheelset::ProfileWheelset;
+use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
+
+/// Spacing of the strips, m: 0.2 mm. The Hermite cubic represents a gap of constant curvature
+/// exactly, so the spacing matters only where the profiles' curvatures change: 0.4 mm moves
+/// curving results on S1002/60E1 at 1:40 (150 m – 10 km, Polach) by at most 1.1 µm in y, 0.25 %
+/// in yaw, 4e-4 in Y/Q, but next to the steep flank at 1:20 its cubics overshoot where 0.2 mm's
+/// do not (three of 2,943 radii of a sweep failed with 0.4 mm, none with 0.2 mm).
+pub const STRIP_M: f64 = 2e-4;
+
+/// Points per block of the dry test.
+const BLOCK: usize = 16;
+
+/// Width of the rail's bins for the dry test (the highest rail in each), m.
+const RAIL_BIN_M: f64 = 5e-4;
+
+/// A valley inside a wet region cuts it into two patches by degrees: with `q` the valley's
+/// depth below the shallower of its two peaks relative to that peak's interpenetration, not at
+/// all up to `q = `[`CUT_FROM`], fully from [`CUT_FULL`] (smoothstep between). A patch whose
+/// valley lies half as deep as its shallower peak is two; one whose valley is within a tenth of
+/// it is one (a ripple). raildyn's choice; docs/model.md §12.3.
+pub const CUT_FROM: f64 = 0.1;
+/// See [`CUT_FROM`].
+pub const CUT_FULL: f64 = 0.5;
+
+/// One wheel's fixed points, their blocks and the rail's bins.
+#[derive(Debug, Clone)]
+pub(super) struct WheelStrips {
+    /// S of point 0, m.
+    s0: f64,
+    /// Per point: `e_w + S`, `z_w − r0`, `dz_w/dS`.
+    points: Vec<[f64; 3]>,
+    /// Per interval (point k to k + 1): the wheel's mean curvature, the mean rolling relative
+    /// curvature `A = cos δ_w/(2r)`.
+    intervals: Vec<[f64; 2]>,
+    /// Per block: lateral min, max, `z_w − r0` min, max.
+    blocks: Vec<[f64; 4]>,
+    /// The rail's local u of bin 0, and the highest rail height in each bin (with a margin
+    /// for the spline between its samples), m.
+    rail_u0: f64,
+    rail_max: Vec<f64>,
+    /// The steps of the rail's curvature (where its arcs meet): u and `sin θ` there, ascending.
+    rail_junctions: Vec<(f64, f64)>,
+}
+
+impl WheelStrips {
+    pub(super) fn new(ws: &ProfileWheelset, sigma: f64) -> Self {
+        let side = ws.side(sigma);
+        let (a, b) = side.wheel.range();
+        let first = (a / STRIP_M).ceil() as i64;
+        let last = (b / STRIP_M).floor() as i64;
+        let s0 = first as f64 * STRIP_M;
+        // (e_w + S, z_w − r0, dz_w/dS, sin θ_w, A).
+        let full: Vec<[f64; 5]> = (first..=last)
+            .map_while(|k| {
+                let s = k as f64 * STRIP_M;
+                side.wheel.eval(s).map(|(zw, dzw, _)| {
+                    let cos = 1.0 / (1.0 + dzw * dzw).sqrt();
+                    let a_rel = 0.5 * cos / (side.r0 - zw);
+                    [ws.e_w + s, zw - side.r0, dzw, dzw * cos, a_rel]
+                })
+            })
+            .collect();
+        let points: Vec<[f64; 3]> = full.iter().map(|p| [p[0], p[1], p[2]]).collect();
+        let intervals = full
+            .windows(2)
+            .map(|w| [(w[1][3] - w[0][3]) / STRIP_M, 0.5 * (w[0][4] + w[1][4])])
+            .collect();
+        let blocks = points
+            .chunks(BLOCK)
+            .map(|c| {
+                c.iter().fold(
+                    [
+                        f64::INFINITY,
+                        f64::NEG_INFINITY,
+                        f64::INFINITY,
+                        f64::NEG_INFINITY,
+                    ],
+                    |m, p| {
+                        [
+                            m[0].min(p[0]),
+                            m[1].max(p[0]),
+                            m[2].min(p[1]),
+                            m[3].max(p[1]),
+                        ]
+                    },
+                )
+            })
+            .collect();
+        let (u_lo, u_hi) = side.rail.range();
+        let bins = ((u_hi - u_lo) / RAIL_BIN_M).ceil().max(1.0) as usize;
+        let rail_max = (0..bins)
+            .map(|j| {
+                let lo = u_lo + j as f64 * RAIL_BIN_M;
+                (0..=32)
+                    .filter_map(|i| {
+                        side.rail
+                            .height((lo + i as f64 * RAIL_BIN_M / 32.0).min(u_hi))
+                    })
+                    .fold(f64::NEG_INFINITY, f64::max)
+                    + 1e-8
+            })
+            .collect();
+        Self {
+            s0,
+            points,
+            intervals,
+            blocks,
+            rail_u0: u_lo,
+            rail_max,
+            rail_junctions: side.rail.curvature_steps(),
+        }
+    }
+
+    /// S of point k, m.
+    pub(super) fn s(&self, k: usize) -> f64 {
+        self.s0 + k as f64 * STRIP_M
+    }
+}
+
+/// A pose of one wheel, reduced to what the gap needs.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct WheelPose {
+    pub sigma: f64,
+    /// `σ·y − Y_r`, m.
+    pub base: f64,
+    pub sin_roll: f64,
+    pub cos_roll: f64,
+    /// The raw centre height `z + z_centre`, m.
+    pub height: f64,
+    /// ρ.
+    pub reduction: f64,
+}
+
+/// One evaluated point.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct StripPoint {
+    /// Interpenetration (reduced), m; `NAN` where the rail is not below the point.
+    pub(super) h: f64,
+    /// dh/dS.
+    pub(super) dh: f64,
+    /// The rail's local coordinate under the point, m.
+    pub(super) u: f64,
+    /// The rail normal's lateral and vertical components at the point (`sin θ`, `cos θ` of
+    /// the rail's slope angle θ).
+    pub(super) sin: f64,
+    pub(super) cos: f64,
+}
+
+/// The integrals over a piece of wheel.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(super) struct Integrals {
+    /// `∫c·h dS`, N.
+    pub load: f64,
+    /// `∫c·h·S dS`, N·m.
+    pub moment: f64,
+    /// `∫c·h·sin δ dS`, `∫c·h·cos δ dS`, N.
+    pub sin: f64,
+    pub cos: f64,
+    /// `∫c·h·A dS`, `∫c·h·B dS` (B as the strip stiffness takes it), N/m.
+    pub a: f64,
+    pub b: f64,
+}
+
+impl Integrals {
+    fn add(&mut self, o: &Integrals) {
+        self.load += o.load;
+        self.moment += o.moment;
+        self.sin += o.sin;
+        self.cos += o.cos;
+        self.a += o.a;
+        self.b += o.b;
+    }
+}
+
+/// A piece of the interpenetration: its integrals, its deepest interpenetration, its extent.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Piece {
+    pub int: Integrals,
+    pub peak: f64,
+    pub from: f64,
+    pub to: f64,
+}
+
+impl Piece {
+    fn empty(at: f64) -> Self {
+        Self {
+            int: Integrals::default(),
+            peak: 0.0,
+            from: at,
+            to: at,
+        }
+    }
+
+    pub(super) fn merged(&self, o: &Piece) -> Piece {
+        let mut int = self.int;
+        int.add(&o.int);
+        Piece {
+            int,
+            peak: self.peak.max(o.peak),
+            from: self.from.min(o.from),
+            to: self.to.max(o.to),
+        }
+    }
+}
+
+/// Reusable buffers of the evaluation (one per thread of work).
+#[derive(Debug, Clone, Default)]
+pub struct ElasticScratch {
+    points: Vec<StripPoint>,
+    ranges: Vec<(usize, usize)>,
+    /// Segments between valleys, with the valley's interpenetration before each (`None`: a dry
+    /// gap, or the first of a wet region).
+    segments: Vec<(Piece, Option<f64>)>,
+    pub(super) pieces: Vec<Piece>,
+    /// Cut weight between piece i and i + 1 (1: separate).
+    pub(super) cuts: Vec<f64>,
+}
+
+/// Why an evaluation failed.
+pub(super) const EDGE: &str = "the wheel sinks into its rail at the end of a profile";
+
+impl WheelStrips {
+    /// The blocks that may be wet, as point ranges (inclusive, with the dry point on either
+    /// side), into `out`.
+    fn wet_ranges(&self, pose: &WheelPose, ws_r_ref: f64, out: &mut Vec<(usize, usize)>) {
+        out.clear();
+        let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
+        let n = self.points.len();
+        let bins = self.rail_max.len();
+        let mut open: Option<usize> = None;
+        for (b, bx) in self.blocks.iter().enumerate() {
+            let mut u_min = f64::INFINITY;
+            let mut u_max = f64::NEG_INFINITY;
+            let mut zt_min = f64::INFINITY;
+            for lat in [bx[0], bx[1]] {
+                for bz in [bx[2], bx[3]] {
+                    let u = pose.base + lat * cp - sigma * bz * sp;
+                    let zt = sigma * lat * sp + bz * cp;
+                    u_min = u_min.min(u);
+                    u_max = u_max.max(u);
+                    zt_min = zt_min.min(zt);
+                }
+            }
+            let j0 = ((u_min - self.rail_u0) / RAIL_BIN_M).floor();
+            let j1 = ((u_max - self.rail_u0) / RAIL_BIN_M).floor();
+            let maybe_wet = if j1 < 0.0 || j0 >= bins as f64 {
+                false
+            } else {
+                let (j0, j1) = (j0.max(0.0) as usize, (j1 as usize).min(bins - 1));
+                let top = self.rail_max[j0..=j1]
+                    .iter()
+                    .fold(f64::NEG_INFINITY, |m, &v| m.max(v));
+                zt_min - (top - ws_r_ref) + pose.height < 0.0
+            };
+            match (maybe_wet, open) {
+                (true, None) => open = Some(b),
+                (false, Some(b0)) => {
+                    out.push(((b0 * BLOCK).saturating_sub(1), (b * BLOCK).min(n - 1)));
+                    open = None;
+                }
+                _ => {}
+            }
+        }
+        if let Some(b0) = open {
+            out.push(((b0 * BLOCK).saturating_sub(1), n - 1));
+        }
+    }
+
+    /// Point k at the pose.
+    #[inline]
+    fn point(&self, ws: &ProfileWheelset, pose: &WheelPose, k: usize) -> StripPoint {
+        let [lateral, bz, dzw] = self.points[k];
+        let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
+        let side = ws.side(sigma);
+        let u = pose.base + lateral * cp - sigma * bz * sp;
+        let Some((zr, d1, _)) = side.rail.derivatives(u) else {
+            return StripPoint {
+                h: f64::NAN,
+                ..StripPoint::default()
+            };
+        };
+        let inv = 1.0 / (1.0 + d1 * d1).sqrt();
+        let zt = sigma * lateral * sp + bz * cp;
+        let g = zt - (zr - ws.r_ref);
+        let dg = (sigma * sp + dzw * cp) - d1 * (cp - sigma * dzw * sp);
+        StripPoint {
+            h: -(g + pose.height) * pose.reduction,
+            dh: -dg * pose.reduction,
+            u,
+            sin: d1 * inv,
+            cos: inv,
+        }
+    }
+
+    /// The interpenetration at any S of the wheel (not a strip point), m.
+    fn h_at(&self, ws: &ProfileWheelset, pose: &WheelPose, s: f64) -> Option<f64> {
+        let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
+        let side = ws.side(sigma);
+        let zw = side.wheel.height(s)?;
+        let (lateral, bz) = (ws.e_w + s, zw - side.r0);
+        let u = pose.base + lateral * cp - sigma * bz * sp;
+        let zr = side.rail.height(u)?;
+        let g = sigma * lateral * sp + bz * cp - (zr - ws.r_ref);
+        Some(-(g + pose.height) * pose.reduction)
+    }
+
+    /// The strip stiffness of interval k (points k, k + 1): Hertz's for the mean curvatures over
+    /// it (module doc), B no smaller than [`MIN_CURVATURE_RATIO`]·A.
+    /// Where a step of the rail's curvature lies inside the interval, the interval is split
+    /// there and c is the length-weighted mean of the parts' (each from its own mean
+    /// curvature): continuous as the step passes through, and near the c of the curvatures on
+    /// either side where the step divides conformal from non-conformal contact (the gauge
+    /// corner's R13 against R80 of 60E1, under the flange root).
+    /// Returns `(c, A, B)`, B the (length-weighted) relative lateral curvature c was taken
+    /// for.
+    #[inline]
+    fn stiffness(
+        &self,
+        stiffness: &StripStiffness,
+        k: usize,
+        p0: &StripPoint,
+        p1: &StripPoint,
+    ) -> (f64, f64, f64) {
+        let [kw, a_rel] = self.intervals[k];
+        let b_of = |sin_a: f64, sin_b: f64, du: f64| {
+            let kr = if du != 0.0 { (sin_b - sin_a) / du } else { 0.0 };
+            (0.5 * (kw - kr)).max(MIN_CURVATURE_RATIO * a_rel)
+        };
+        let (lo, hi) = if p0.u <= p1.u { (p0, p1) } else { (p1, p0) };
+        let first = self.rail_junctions.partition_point(|j| j.0 <= lo.u);
+        let inside = self.rail_junctions[first..]
+            .iter()
+            .take_while(|j| j.0 < hi.u);
+        let (mut u, mut sin) = (lo.u, lo.sin);
+        let (mut c_sum, mut b_sum) = (0.0, 0.0);
+        let mut split = false;
+        for &(uj, sj) in inside {
+            let b = b_of(sin, sj, uj - u);
+            c_sum += (uj - u) * stiffness.at(a_rel, b);
+            b_sum += (uj - u) * b;
+            (u, sin, split) = (uj, sj, true);
+        }
+        if !split {
+            let b = b_of(lo.sin, hi.sin, hi.u - lo.u);
+            return (stiffness.at(a_rel, b), a_rel, b);
+        }
+        let b = b_of(sin, hi.sin, hi.u - u);
+        c_sum += (hi.u - u) * stiffness.at(a_rel, b);
+        b_sum += (hi.u - u) * b;
+        let du = hi.u - lo.u;
+        (c_sum / du, a_rel, b_sum / du)
+    }
+
+    /// Evaluates the wheel at `pose`: the pieces into `scratch.pieces` and the weights of the
+    /// cuts between them into `scratch.cuts`, in order along S.
+    pub(super) fn evaluate(
+        &self,
+        ws: &ProfileWheelset,
+        stiffness: &StripStiffness,
+        pose: &WheelPose,
+        scratch: &mut ElasticScratch,
+    ) -> Result<(), &'static str> {
+        let ElasticScratch {
+            points,
+            ranges,
+            segments,
+            pieces,
+            cuts,
+        } = scratch;
+        self.wet_ranges(pose, ws.r_ref, ranges);
+        points.resize(self.points.len(), StripPoint::default());
+        segments.clear();
+        for &(k0, k1) in ranges.iter() {
+            for (k, p) in points[k0..=k1].iter_mut().enumerate() {
+                *p = self.point(ws, pose, k0 + k);
+            }
+            self.walk(ws, pose, stiffness, &points[..], k0, k1, segments)?;
+        }
+        // Segments into pieces: a valley's cut weight from its depth below the shallower of
+        // its peaks; weight 0 joins the two. An empty segment (a valley at the edge of a wet
+        // stretch) joins its neighbour.
+        pieces.clear();
+        cuts.clear();
+        for &(seg, valley) in segments.iter() {
+            let Some(prev) = pieces.last_mut() else {
+                pieces.push(seg);
+                continue;
+            };
+            match valley {
+                Some(hv) => {
+                    let shallower = prev.peak.min(seg.peak);
+                    let w = if prev.int.load <= 0.0 || seg.int.load <= 0.0 || shallower <= 0.0 {
+                        0.0
+                    } else {
+                        let q = 1.0 - hv / shallower;
+                        let t = ((q - CUT_FROM) / (CUT_FULL - CUT_FROM)).clamp(0.0, 1.0);
+                        t * t * (3.0 - 2.0 * t)
+                    };
+                    if w == 0.0 {
+                        *prev = prev.merged(&seg);
+                    } else {
+                        cuts.push(w);
+                        pieces.push(seg);
+                    }
+                }
+                // A new wet region: separate, unless the last one carried nothing.
+                None if prev.int.load <= 0.0 => *prev = seg,
+                None => {
+                    cuts.push(1.0);
+                    pieces.push(seg);
+                }
+            }
+        }
+        if pieces.last().is_some_and(|p| p.int.load <= 0.0) {
+            pieces.pop();
+            cuts.pop();
+        }
+        Ok(())
+    }
+
+    /// The wet stretches of the points k0..=k1 into `segments` (cut at every valley).
+    #[allow(clippy::too_many_arguments)]
+    fn walk(
+        &self,
+        ws: &ProfileWheelset,
+        pose: &WheelPose,
+        stiffness: &StripStiffness,
+        pts: &[StripPoint],
+        k0: usize,
+        k1: usize,
+        segments: &mut Vec<(Piece, Option<f64>)>,
+    ) -> Result<(), &'static str> {
+        let n = self.points.len();
+        let wet = |p: &StripPoint| p.h > 0.0;
+        if (k0 == 0 && wet(&pts[0])) || (k1 + 1 == n && wet(&pts[n - 1])) {
+            return Err(EDGE);
+        }
+        // The segment being built, if a wet stretch is open.
+        let mut open: Option<(Piece, Option<f64>)> = None;
+        for i in k0..k1 {
+            let (p0, p1) = (&pts[i], &pts[i + 1]);
+            if p0.h.is_nan() || p1.h.is_nan() {
+                if wet(p0) || wet(p1) {
+                    return Err(EDGE);
+                }
+                continue;
+            }
+            let iv = Interval::new(p0, p1);
+            let si = self.s(i);
+            // The wet part [ta, tb] of the interval (in t ∈ [0, 1]).
+            let (ta, tb) = match (wet(p0), wet(p1)) {
+                (true, true) => (0.0, 1.0),
+                (true, false) => (0.0, iv.root(0.0, 1.0)),
+                (false, true) => (iv.root(0.0, 1.0), 1.0),
+                // A peak of the cubic between two dry points is a patch only where the gap
+                // itself is open there: next to a steep flank the cubic's slopes can raise a
+                // hump the profiles do not have.
+                (false, false) => match iv.bump() {
+                    Some(t)
+                        if self
+                            .h_at(ws, pose, si + t * STRIP_M)
+                            .is_some_and(|h| h > 0.0) =>
+                    {
+                        (iv.root(0.0, t), iv.root(t, 1.0))
+                    }
+                    _ => continue,
+                },
+            };
+            if ta >= tb {
+                continue;
+            }
+            let (c, a, b) = self.stiffness(stiffness, i, p0, p1);
+            let iv = Interval { c, a, b, ..iv };
+            let seg = open.get_or_insert((Piece::empty(si + ta * STRIP_M), None));
+            // The peaks and the first valley inside the wet part.
+            let mut cut_at = None;
+            let (crit, nc) = iv.criticals();
+            for &(t, peak) in &crit[..nc] {
+                if t > ta && t < tb {
+                    let v = iv.h(t);
+                    if peak {
+                        seg.0.peak = seg.0.peak.max(v);
+                    } else if cut_at.is_none() {
+                        cut_at = Some((t, v));
+                    }
+                }
+            }
+            seg.0.peak = seg.0.peak.max(if wet(p0) { p0.h } else { 0.0 });
+            seg.0.peak = seg.0.peak.max(if wet(p1) { p1.h } else { 0.0 });
+            match cut_at {
+                Some((tv, hv)) => {
+                    iv.integrate(ta, tv, si, &mut seg.0.int);
+                    seg.0.to = si + tv * STRIP_M;
+                    let done = *seg;
+                    segments.push(done);
+                    let mut next = (Piece::empty(si + tv * STRIP_M), Some(hv));
+                    next.0.peak = if wet(p1) { p1.h } else { 0.0 };
+                    iv.integrate(tv, tb, si, &mut next.0.int);
+                    open = Some(next);
+                }
+                None => iv.integrate(ta, tb, si, &mut seg.0.int),
+            }
+            if let Some(seg) = open.as_mut() {
+                seg.0.to = si + tb * STRIP_M;
+            }
+            // The stretch ends inside the interval or at a dry point.
+            if tb < 1.0 || !wet(p1) {
+                if let Some(seg) = open.take() {
+                    segments.push(seg);
+                }
+            }
+        }
+        if let Some(seg) = open.take() {
+            segments.push(seg);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,116 @@
+//! Wheel–rail forces of a wheelset in elastic multi-point contact (`contact::elastic`): every
+//! patch's creepages and forces, blended toward their union where a valley cuts two patches
+//! only partly (docs/model.md §12.3).
+
+use super::Effects;
+use super::wheelset::{
+    CreepModel, Kinematics, Motion, WheelForces, WheelResult, WheelsetError, WheelsetForces,
+    point_forces, resultants,
+};
+use crate::contact::elastic::WheelPatches;
+
+/// The pose and spin of a wheelset in elastic contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElasticState {
+    /// `y`, lateral displacement relative to the local track centreline, m.
+    pub y_m: f64,
+    /// `α`, yaw relative to the local track tangent, rad.
+    pub yaw_rad: f64,
+    /// `ψ`, roll, rad.
+    pub roll_rad: f64,
+    /// `ω`: spin `Ω = (V/r0)·(1 + ω)`.
+    pub spin_perturbation: f64,
+}
+
+/// Creepages and forces at every patch of both wheels in elastic contact (`patches`: left,
+/// right), each patch with the normal load of its interpenetration.
+pub fn elastic_wheelset_forces(
+    patches: [&WheelPatches; 2],
+    state: &ElasticState,
+    motion: &Motion,
+    rolling_radius_m: f64,
+    creep: &CreepModel,
+    effects: Effects,
+) -> Result<WheelsetForces, WheelsetError> {
+    let k = Kinematics::new(
+        state.y_m,
+        state.yaw_rad,
+        state.roll_rad,
+        state.spin_perturbation,
+        motion,
+        rolling_radius_m,
+    );
+    let wheel = |j: usize| -> Result<WheelForces, WheelsetError> {
+        let (sigma, name) = if j == 0 {
+            (1.0, "left")
+        } else {
+            (-1.0, "right")
+        };
+        let at = |p: &crate::contact::elastic::Patch| {
+            point_forces(
+                &k,
+                sigma,
+                &p.contact,
+                p.normal_force_n,
+                creep,
+                effects,
+                &mut None,
+            )
+            .map_err(|source| WheelsetError::Creep {
+                wheel: name,
+                source,
+            })
+        };
+        let mut out = WheelForces::none();
+        for p in patches[j].iter() {
+            out.push(at(p)?);
+        }
+        // A partly cut pair: the forces blended toward those of their union.
+        for i in 0..out.len().saturating_sub(1) {
+            let w = patches[j].cut_weight(i);
+            if let Some(m) = patches[j].merged(i).filter(|_| w < 1.0) {
+                let union = at(m)?;
+                if let (Some(a), Some(b)) = out.pair_mut(i) {
+                    blend(a, b, &union, 1.0 - w);
+                }
+            }
+        }
+        Ok(out)
+    };
+    let wheels = [wheel(0)?, wheel(1)?];
+    Ok(resultants(wheels, &k))
+}
+
+/// Blends the forces of two patches toward those of their union by `toward` (0: as they are,
+/// 1: the union's), the difference shared by their normal loads; their creepages and
+/// coefficients stay theirs, their normal loads sum to the union's already.
+fn blend(a: &mut WheelResult, b: &mut WheelResult, union: &WheelResult, toward: f64) {
+    let total = a.normal_force_n + b.normal_force_n;
+    let share = if total > 0.0 {
+        a.normal_force_n / total
+    } else {
+        0.5
+    };
+    for i in 0..3 {
+        let df = toward * (union.force_n[i] - a.force_n[i] - b.force_n[i]);
+        let dm = toward * (union.moment_n_m[i] - a.moment_n_m[i] - b.moment_n_m[i]);
+        a.force_n[i] += share * df;
+        b.force_n[i] += (1.0 - share) * df;
+        a.moment_n_m[i] += share * dm;
+        b.moment_n_m[i] += (1.0 - share) * dm;
+    }
+    let (ca, cb, cu) = (
+        &mut a.creep_forces,
+        &mut b.creep_forces,
+        &union.creep_forces,
+    );
+    for (x, y, u) in [
+        (&mut ca.fx_n, &mut cb.fx_n, cu.fx_n),
+        (&mut ca.fy_n, &mut cb.fy_n, cu.fy_n),
+        (&mut ca.mz_n_m, &mut cb.mz_n_m, cu.mz_n_m),
+    ] {
+        let d = toward * (u - *x - *y);
+        *x += share * d;
+        *y += (1.0 - share) * d;
+    }
+}

@@ -1,0 +1,256 @@
+//! Steady curving on real profiles with the elastic multi-point contact (`contact.normal`,
+//! docs/model.md §12): convergence at every radius and inclination, the balances of each body,
+//! continuity in the radius, flange contact.
+
+mod common;
+
+use raildyn::analysis::curving::{CurvingError, CurvingResult, solve};
+use raildyn::config::{Config, load};
+
+fn config(sets: &[String]) -> Config {
+    let mut all = vec!["contact.model=profiles".to_string()];
+    all.extend_from_slice(sets);
+    load(None, &all).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn curve(sets: &[String]) -> (Config, Result<CurvingResult, CurvingError>) {
+    let c = config(sets);
+    let m = common::bogie(&c);
+    let r = solve(&m, &raildyn::model::curve_case(&c), None);
+    (c, r)
+}
+
+fn case(inclination: &str, radius_m: f64) -> Vec<String> {
+    vec![
+        format!("track.rail_inclination_rad=\"{inclination}\""),
+        format!("track.curve_radius_m={radius_m}"),
+    ]
+}
+
+/// The lateral, vertical and yaw balances of each wheelset and the lateral and yaw balances of
+/// the bogie, recomputed from the reported forces, close to 1e-9 of the largest force (moments
+/// over that force times e0 = 0.75 m).
+fn assert_balanced(c: &Config, r: &CurvingResult, what: &str) {
+    let m = common::bogie(c);
+    let p = &m.bogie;
+    let sign = c.track.curve_radius_m.signum();
+    let aq = r.uncompensated_acceleration_m_s2;
+    let largest = r
+        .wheelsets
+        .iter()
+        .flat_map(|w| &w.wheels)
+        .map(|w| w.lateral_force_n.abs().max(w.vertical_force_n.abs()))
+        .fold(p.axle_load_n, f64::max);
+    let (tol_f, tol_m) = (1e-9 * largest, 1e-9 * largest * 0.75);
+    for (i, w) in r.wheelsets.iter().enumerate() {
+        let lateral = w.wheels[0].lateral_force_n + w.wheels[1].lateral_force_n;
+        let vertical = w.wheels[0].vertical_force_n + w.wheels[1].vertical_force_n;
+        let lat = lateral + w.primary_lateral_force_n - sign * p.wheelset_mass_kg * aq;
+        let yaw = w.wheel_rail_yaw_moment_n_m + w.primary_yaw_moment_n_m;
+        assert!(lat.abs() < tol_f, "{what}: wheelset {i} lateral {lat} N");
+        assert!(
+            (vertical - p.axle_load_n).abs() < tol_f,
+            "{what}: wheelset {i} vertical {vertical} N"
+        );
+        assert!(yaw.abs() < tol_m, "{what}: wheelset {i} yaw {yaw} N·m");
+        // ΣY is the wheelset's lateral force on the track, outward.
+        assert!((w.sum_y_outward_n - sign * lateral).abs() < 1e-9 * largest);
+    }
+    let (p1, p2) = (
+        r.wheelsets[0].primary_lateral_force_n,
+        r.wheelsets[1].primary_lateral_force_n,
+    );
+    let bogie_lat = -(p1 + p2) - sign * (p.bogie_mass_kg + p.body_share_kg) * aq;
+    assert!(
+        bogie_lat.abs() < tol_f,
+        "{what}: bogie lateral {bogie_lat} N"
+    );
+    let a = p.half_wheelbase_m;
+    let bogie_yaw = -(p1 * a - p2 * a)
+        - (r.wheelsets[0].primary_yaw_moment_n_m + r.wheelsets[1].primary_yaw_moment_n_m)
+        - p.secondary_yaw_n_m_rad
+            * (r.bogie.yaw_rad + p.half_bogie_distance_m / c.track.curve_radius_m);
+    assert!(bogie_yaw.abs() < tol_m, "{what}: bogie yaw {bogie_yaw} N·m");
+}
+
+#[test]
+fn curving_converges_at_every_radius_and_inclination() {
+    // Issue 12's user case: the paper's bogie at 20 m/s without cant on S1002/60E1 (rigid
+    // contact: failures at 500–1000 m and beyond 2 km at 1:40, all but 20 km at 1:20).
+    for inc in ["1:20", "1:40", "1:inf"] {
+        for rc in [
+            100.0, 150.0, 250.0, 400.0, 700.0, 1000.0, 1500.0, 2500.0, 5000.0, 2e4,
+        ] {
+            for sign in [1.0, -1.0] {
+                let (c, r) = curve(&case(inc, sign * rc));
+                let what = format!("{inc} Rc {}", sign * rc);
+                let r = r.unwrap_or_else(|e| panic!("{what}: {e}"));
+                assert_balanced(&c, &r, &what);
+                // The leading wheelset runs outward (to −y in a left-hand curve).
+                assert!(sign * r.wheelsets[0].lateral_m < 0.0, "{what}");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_benchmark_profiles_curve_too() {
+    // The Manchester benchmark's S1002 and UIC60 files (data/README.md).
+    for inc in ["1:20", "1:40", "1:inf"] {
+        for rc in [120.0, 300.0, 1200.0, 6000.0] {
+            let mut sets = case(inc, rc);
+            sets.push("contact.wheel_profile=\"mbench-s1002\"".into());
+            sets.push("contact.rail_profile=\"mbench-uic60\"".into());
+            let (c, r) = curve(&sets);
+            let what = format!("benchmark files {inc} Rc {rc}");
+            assert_balanced(&c, &r.unwrap_or_else(|e| panic!("{what}: {e}")), &what);
+        }
+    }
+}
+
+#[test]
+fn cant_deficiency_and_excess_converge() {
+    // Cant 150 mm; speeds for a_q = 1.5 m/s² (deficiency) and −0.5 m/s² (excess), with
+    // s = 1.5 m the rail-centre distance of the default track.
+    for inc in ["1:20", "1:40"] {
+        for rc in [150.0f64, 600.0, 3000.0, 12000.0] {
+            for aq in [1.5, -0.5] {
+                let v = (rc * (aq + 9.81 * 0.15 / 1.5)).sqrt();
+                let mut sets = case(inc, rc);
+                sets.push("track.cant_m=0.15".into());
+                sets.push(format!("operation.speed_m_s={v}"));
+                let (c, r) = curve(&sets);
+                let what = format!("{inc} Rc {rc} a_q {aq}");
+                let r = r.unwrap_or_else(|e| panic!("{what}: {e}"));
+                assert!(
+                    (r.uncompensated_acceleration_m_s2 - aq).abs() < 0.01,
+                    "{what}"
+                );
+                assert_balanced(&c, &r, &what);
+            }
+        }
+    }
+}
+
+#[test]
+fn a_radius_sweep_has_no_failure_and_no_jump() {
+    // 100–5000 m at 5 m, warm-started along the radius as `raildyn sweep` does: every case
+    // solves, and no step of y or yaw is more than three times the larger of its neighbours'
+    // (a jump would be; the flange patch growing in is not).
+    for inc in ["1:20", "1:40", "1:inf"] {
+        let c = config(&case(inc, 100.0));
+        let m = common::bogie(&c);
+        let base = raildyn::model::curve_case(&c);
+        let mut warm = None;
+        let mut ys = Vec::new();
+        for k in 0..=980 {
+            let rc = 100.0 + 5.0 * k as f64;
+            let r = solve(
+                &m,
+                &raildyn::analysis::curving::CurveCase {
+                    radius_m: rc,
+                    ..base
+                },
+                warm.as_ref(),
+            )
+            .unwrap_or_else(|e| panic!("{inc} Rc {rc}: {e}"));
+            ys.push((
+                rc,
+                [
+                    r.wheelsets[0].lateral_m,
+                    r.wheelsets[1].lateral_m,
+                    r.wheelsets[0].yaw_rad,
+                    r.wheelsets[1].yaw_rad,
+                ],
+            ));
+            warm = Some(r.state);
+        }
+        for q in 0..4 {
+            let d: Vec<f64> = ys.windows(2).map(|w| w[1].1[q] - w[0].1[q]).collect();
+            for i in 2..d.len() - 2 {
+                let around = [d[i - 2], d[i - 1], d[i + 1], d[i + 2]]
+                    .iter()
+                    .fold(0.0f64, |m, v| m.max(v.abs()));
+                assert!(
+                    d[i].abs() <= 3.0 * around + 1e-9,
+                    "{inc}: quantity {q} jumps by {} at Rc {} (neighbours {around})",
+                    d[i],
+                    ys[i].0
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_sharp_curve_runs_on_the_flange() {
+    // 150 m at 1:40, 20 m/s uncanted (a_q = 2.7 m/s²), Polach's law: the leading outer (right)
+    // wheel runs on its flange root (a patch with its contact angle above
+    // FLANGE_CONTACT_ANGLE_RAD: the conformal S1002 root on the 60E1 gauge corner carries it
+    // alone), its Nadal limit is reported, and Y/Q follows from the patches.
+    let mut sets = case("1:40", 150.0);
+    sets.push("creep.law=polach".into());
+    let (c, r) = curve(&sets);
+    let r = r.unwrap();
+    assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+    assert_balanced(&c, &r, "150 m");
+    let lead = &r.wheelsets[0];
+    assert!(lead.flange_contact);
+    let outer = &lead.wheels[1];
+    assert_eq!(outer.side, "right");
+    let flange = outer
+        .patches
+        .iter()
+        .max_by(|a, b| {
+            a.contact
+                .contact_angle_rad
+                .total_cmp(&b.contact.contact_angle_rad)
+        })
+        .unwrap();
+    assert!(flange.contact.contact_angle_rad > raildyn::contact::flange::FLANGE_CONTACT_ANGLE_RAD);
+    let mu = c.creep.friction_coefficient;
+    let t = flange.contact.contact_angle_rad.tan();
+    assert_eq!(outer.nadal_limit, Some((t - mu) / (1.0 + mu * t)));
+    assert_patches_sum(outer);
+    // The curve's moment loads the outer wheel more.
+    assert!(outer.vertical_force_n > lead.wheels[0].vertical_force_n);
+    // The inner wheel stays on its tread, without a Nadal limit.
+    assert!(lead.wheels[0].nadal_limit.is_none());
+}
+
+/// A wheel's forces are the sums of its patches'.
+fn assert_patches_sum(w: &raildyn::analysis::curving::CurvingWheel) {
+    let lat: f64 = w.patches.iter().map(|p| p.lateral_force_n).sum();
+    let vert: f64 = w.patches.iter().map(|p| p.vertical_force_n).sum();
+    let normal: f64 = w.patches.iter().map(|p| p.normal_force_n).sum();
+    assert!((lat - w.lateral_force_n).abs() < 1e-9 * vert);
+    assert!((vert - w.vertical_force_n).abs() < 1e-9 * vert);
+    assert!((normal - w.normal_force_n).abs() < 1e-9 * normal);
+    let y = if w.side == "left" { -lat } else { lat };
+    assert!((w.y_over_q - y / vert).abs() < 1e-12);
+}
+
+#[test]
+fn load_shares_between_patches_in_two_point_contact() {
+    // 700 m at 1:20 (Polach): the leading outer wheel touches on its flange root and its tread
+    // at once, each patch with its own load.
+    let mut sets = case("1:20", 700.0);
+    sets.push("creep.law=polach".into());
+    let (c, r) = curve(&sets);
+    let r = r.unwrap();
+    assert_balanced(&c, &r, "700 m");
+    let outer = &r.wheelsets[0].wheels[1];
+    assert!(outer.patches.len() >= 2, "{:?}", outer.patches);
+    assert!(outer.patches.iter().all(|p| p.normal_force_n > 1e3));
+    assert_patches_sum(outer);
+}
+
+#[test]
+fn linear_creep_beyond_friction_is_flagged() {
+    // The paper's linear law does not saturate: at 150 m uncanted the wheels' creep forces
+    // exceed μN, and the result says so.
+    let (_, r) = curve(&case("1:40", 150.0));
+    let r = r.unwrap();
+    assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+    assert!(r.warnings[0].contains("leading right") && r.warnings[0].contains("polach"));
+}
