@@ -82,7 +82,7 @@ impl std::error::Error for UsageError {}
 /// version as clap prints them.
 fn parse() -> Result<Cli, ExitCode> {
     use clap::error::ErrorKind;
-    Cli::try_parse().map_err(|e| {
+    Cli::try_parse_from(joined_negative_values(std::env::args_os())).map_err(|e| {
         if matches!(
             e.kind(),
             ErrorKind::DisplayHelp
@@ -105,6 +105,33 @@ fn parse() -> Result<Cli, ExitCode> {
         eprintln!("{}", line.join(" "));
         ExitCode::from(2)
     })
+}
+
+/// `--opt -2.3e-5` as `--opt=-2.3e-5`: clap takes a negative number in exponent form for a
+/// cluster of short flags (`-2`, …) even where the option allows negative numbers. A value that
+/// follows a long option and reads as a number is joined to it; nothing that reads as a number
+/// is a flag of raildyn's.
+fn joined_negative_values(
+    args: impl Iterator<Item = std::ffi::OsString>,
+) -> Vec<std::ffi::OsString> {
+    let mut out: Vec<std::ffi::OsString> = Vec::new();
+    for a in args {
+        let joins = a
+            .to_str()
+            .is_some_and(|v| v.starts_with('-') && v.len() > 1 && v.parse::<f64>().is_ok())
+            && out
+                .last()
+                .and_then(|p| p.to_str())
+                .is_some_and(|p| p.starts_with("--") && p.len() > 2 && !p.contains('='));
+        match out.last_mut() {
+            Some(prev) if joins => {
+                prev.push("=");
+                prev.push(&a);
+            }
+            _ => out.push(a),
+        }
+    }
+    out
 }
 
 fn main() -> ExitCode {

@@ -24,7 +24,7 @@ pub struct Args {
         value_name = "MM",
         allow_negative_numbers = true
     )]
-    y_max_mm: f64,
+    pub(super) y_max_mm: f64,
     /// Step of the lateral displacement, mm.
     #[arg(
         long,
@@ -40,13 +40,55 @@ pub struct Args {
         value_name = "RAD",
         allow_negative_numbers = true
     )]
-    yaw_rad: f64,
+    pub(super) yaw_rad: f64,
+    /// One pose under load instead of the table over y (the Manchester contact benchmark's
+    /// form): the wheelset's lateral shift, mm (+ to the left). Each wheel's approach is solved
+    /// so that the vertical force on it is --wheel-load-n; needs the elastic contact
+    /// (contact.model = "profiles").
+    #[arg(long, value_name = "MM", allow_negative_numbers = true)]
+    pub(super) at_y_mm: Option<f64>,
+    /// With --at-y-mm: the wheelset roll, rad (left wheel up; default: the rigid contact's roll
+    /// at that shift).
+    #[arg(
+        long,
+        value_name = "RAD",
+        allow_negative_numbers = true,
+        requires = "at_y_mm"
+    )]
+    pub(super) roll_rad: Option<f64>,
+    /// With --at-y-mm: the vertical force of each rail on its wheel, N (default: half the
+    /// static axle load of the config).
+    #[arg(
+        long,
+        value_name = "N",
+        allow_negative_numbers = true,
+        requires = "at_y_mm"
+    )]
+    pub(super) wheel_load_n: Option<f64>,
+    /// With --at-y-mm: running speed, m/s (default: operation.speed_m_s); the wheels spin at
+    /// V/r0.
+    #[arg(
+        long,
+        value_name = "M/S",
+        allow_negative_numbers = true,
+        requires = "at_y_mm"
+    )]
+    pub(super) speed_m_s: Option<f64>,
+    /// With --at-y-mm: the wheelset's angular velocity about its axle, rad/s (rolling forward
+    /// positive; default V/r0 with r0 = wheelset.rolling_radius_m). The benchmark prescribes it.
+    #[arg(
+        long,
+        value_name = "RAD/S",
+        allow_negative_numbers = true,
+        requires = "at_y_mm"
+    )]
+    pub(super) spin_rad_s: Option<f64>,
     /// Output format: table (mm and mrad for reading), json or csv (SI units).
     #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
+    pub(super) format: Format,
     /// Write to this file (atomically) instead of standard output.
     #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
+    pub(super) out: Option<PathBuf>,
 }
 
 #[derive(Serialize)]
@@ -67,6 +109,9 @@ fn contact_error(e: ContactError) -> anyhow::Error {
 /// Runs the command.
 pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Result<()> {
     let cfg = load_config(config, sets)?;
+    if let Some(y_mm) = args.at_y_mm {
+        return super::contact_loaded::run(cfg, y_mm, args);
+    }
     let check = |name: &str, v: f64, ok: bool, rule: &str| {
         if ok {
             Ok(())

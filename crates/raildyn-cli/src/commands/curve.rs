@@ -159,5 +159,77 @@ fn table(r: &CurvingResult, radius: f64, speed: f64) -> String {
         }
     }
     s.push_str(&t.render());
+    if r.wheelsets
+        .iter()
+        .any(|w| w.wheels.iter().any(|wh| !wh.patches.is_empty()))
+    {
+        s.push('\n');
+        s.push_str(&patches(r));
+    }
     s
+}
+
+/// The elastic contact's patches of every wheel, and each wheelset's ΣY against Prud'homme's
+/// limit and each wheel's Y/Q against Nadal's.
+fn patches(r: &CurvingResult) -> String {
+    let mut t = Table::new(&[
+        "wheel",
+        "patch",
+        "S[mm]",
+        "δ[rad]",
+        "pen[µm]",
+        "width[mm]",
+        "N[N]",
+        "Fx[N]",
+        "Fy[N]",
+        "Y[N]",
+        "Q[N]",
+        "Tγ[N]",
+    ]);
+    let mut limits = Table::new(&[
+        "wheelset",
+        "ΣY[N]",
+        "Prud'homme[N]",
+        "left Y/Q",
+        "Nadal",
+        "right Y/Q",
+        "Nadal",
+    ]);
+    for (i, w) in r.wheelsets.iter().enumerate() {
+        let name = if i == 0 { "leading" } else { "trailing" };
+        for wh in &w.wheels {
+            let sigma = if wh.side == "left" { 1.0 } else { -1.0 };
+            for (k, p) in wh.patches.iter().enumerate() {
+                t.row(vec![
+                    format!("{name} {}", wh.side),
+                    (k + 1).to_string(),
+                    format!("{:.3}", p.wheel_position_m * 1e3),
+                    format!("{:.4}", p.contact.contact_angle_rad),
+                    format!("{:.2}", p.interpenetration_m * 1e6),
+                    format!("{:.2}", p.width_m * 1e3),
+                    format!("{:.0}", p.normal_force_n),
+                    format!("{:.1}", p.creep_forces.fx_n),
+                    format!("{:.1}", p.creep_forces.fy_n),
+                    format!("{:.1}", -sigma * p.lateral_force_n),
+                    format!("{:.1}", p.vertical_force_n),
+                    format!("{:.2}", p.t_gamma_n),
+                ]);
+            }
+        }
+        let nadal = |n: Option<f64>| n.map_or("—".to_string(), |v| format!("{v:.3}"));
+        limits.row(vec![
+            name.to_string(),
+            format!("{:.0}", w.sum_y_outward_n),
+            format!("{:.0}", w.prudhomme_limit_n),
+            format!("{:.4}", w.wheels[0].y_over_q),
+            nadal(w.wheels[0].nadal_limit),
+            format!("{:.4}", w.wheels[1].y_over_q),
+            nadal(w.wheels[1].nadal_limit),
+        ]);
+    }
+    format!(
+        "contact patches (elastic contact; Y toward the wheel's field side, Q vertical):\n{}\n{}",
+        t.render(),
+        limits.render()
+    )
 }

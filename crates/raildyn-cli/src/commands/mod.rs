@@ -3,6 +3,7 @@
 pub mod config;
 pub mod conicity;
 pub mod contact;
+mod contact_loaded;
 pub mod creep;
 pub mod curve;
 pub mod profile;

@@ -226,3 +226,104 @@ fn shipped_profiles_are_usable_by_name() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("wheel mbench-s1002 on rail mbench-uic60"));
 }
+
+#[test]
+fn one_pose_under_load_reports_each_wheel_s_patches() {
+    // The benchmark's form: one pose, 10 kN on each wheel. JSON: wheels[].side, patches[],
+    // total_force_on_rail_n {x, y, z}; each wheel carries its load (force on the rail downward).
+    let base = [
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "creep.law=fastsim",
+        "contact",
+        "--at-y-mm",
+        "-6.5",
+        "--yaw-rad",
+        "-0.0156",
+        "--roll-rad",
+        "-4.376e-3",
+        "--wheel-load-n",
+        "10000",
+        "--speed-m-s",
+        "2",
+    ];
+    let o = raildyn(&[&base[..], &["--format", "json"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["roll_rad"].as_f64(), Some(-4.376e-3));
+    for (i, side) in ["left", "right"].iter().enumerate() {
+        let w = &v["wheels"][i];
+        assert_eq!(w["side"], *side);
+        let patches = w["patches"].as_array().unwrap();
+        assert!(!patches.is_empty());
+        for key in [
+            "wheel_position_m",
+            "rail_position_m",
+            "contact_angle_rad",
+            "interpenetration_m",
+            "semi_axes_m",
+            "normal_force_n",
+            "creepage",
+            "creep_forces",
+        ] {
+            assert!(!patches[0][key].is_null(), "{key}");
+        }
+        let t = &w["total_force_on_rail_n"];
+        assert!((t["z"].as_f64().unwrap() + 1e4).abs() < 1e-3, "{t}");
+        assert!(t["x"].is_f64() && t["y"].is_f64());
+    }
+    // The right wheel is on its flange (the benchmark's 6.5 mm, docs/VALIDATION.md).
+    let delta = v["wheels"][1]["patches"][0]["contact_angle_rad"]
+        .as_f64()
+        .unwrap();
+    assert!(delta > 1.0, "{delta}");
+    // The table names the pose and both wheels; a negative value in exponent form is a value.
+    let o = raildyn(&base);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let t = stdout(&o);
+    assert!(
+        t.contains("roll -4.3760 mrad (given)") && t.contains("right wheel: 1 patch"),
+        "{t}"
+    );
+    // Without the elastic contact the mode says what it needs.
+    let e = usage_error(&["contact", "--at-y-mm", "1"]);
+    assert!(e.contains("--at-y-mm needs the elastic contact"), "{e}");
+    let e = usage_error(&[
+        "--set",
+        "contact.model=profiles",
+        "contact",
+        "--at-y-mm",
+        "1",
+        "--wheel-load-n",
+        "-5",
+    ]);
+    assert!(e.contains("--wheel-load-n -5"), "{e}");
+    // The pose options need the pose.
+    let o = raildyn(&["contact", "--roll-rad", "0.001"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn curving_on_profiles_lists_the_patches() {
+    let o = raildyn(&[
+        "--set",
+        "contact.model=profiles",
+        "--set",
+        "creep.law=polach",
+        "curve",
+        "--radius-m",
+        "150",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let t = stdout(&o);
+    assert!(
+        t.contains("contact patches (elastic contact") && t.contains("Prud'homme"),
+        "{t}"
+    );
+    // The leading outer wheel's Nadal limit (flange contact) is printed.
+    let limits = t
+        .lines()
+        .find(|l| l.trim_start().starts_with("leading ") && l.contains("65571"));
+    assert!(limits.is_some_and(|l| !l.trim_end().ends_with('—')), "{t}");
+}

@@ -1,8 +1,9 @@
-//! Analyses on the assembled models: steady-state curving and linear stability (the time domain
-//! to come). They take the typed models of the layers below (`vehicle`, `contact`) and return
+//! Analyses on the assembled models: steady-state curving, linear stability, the contact of a
+//! wheelset under a prescribed load (the time domain to come). They take the typed models of the layers below (`vehicle`, `contact`) and return
 //! plain result structs; they know nothing of the configuration.
 
 pub mod curving;
+pub mod loaded_contact;
 pub mod stability;
 
 pub use curving::{CurveCase, CurvingError, CurvingResult, CurvingState};

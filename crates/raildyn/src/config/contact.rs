@@ -123,6 +123,17 @@ pub enum NormalContact {
     Elastic,
 }
 
+impl NormalContact {
+    /// The config spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Auto => "auto",
+            Self::Rigid => "rigid",
+            Self::Elastic => "elastic",
+        }
+    }
+}
+
 /// The amplitude of the harmonic linearisation of tabulated profiles when
 /// `contact.linearisation_amplitude_m` is unset, m: 3 mm, the amplitude at which EN 14363 (and
 /// UIC 518 before it) evaluates the equivalent conicity of a wheelset.

@@ -115,9 +115,11 @@ impl CreepModel {
         speed_m_s: f64,
     ) -> Result<(CreepForces, CreepCoefficients), WheelsetCreepError> {
         self.forces_cached(curvatures, normal_n, creepage, speed_m_s, &mut None)
+            .map(|(f, c, _)| (f, c))
     }
 
-    /// [`CreepModel::forces`] reusing `cache` when curvatures and load are the same.
+    /// [`CreepModel::forces`] reusing `cache` when curvatures and load are the same; with the
+    /// Hertz ellipse's semi-axes `[a, b]` (m) where one was computed.
     pub fn forces_cached(
         &self,
         curvatures: Option<ContactCurvatures>,
@@ -125,7 +127,7 @@ impl CreepModel {
         creepage: [f64; 3],
         speed_m_s: f64,
         cache: &mut Option<ContactCache>,
-    ) -> Result<(CreepForces, CreepCoefficients), WheelsetCreepError> {
+    ) -> Result<(CreepForces, CreepCoefficients, Option<[f64; 2]>), WheelsetCreepError> {
         let needs_ellipse = matches!(self.law.name(), "polach" | "fastsim");
         let (e, nu, given) = match self.source {
             CoefficientSource::Hertz {
@@ -141,7 +143,7 @@ impl CreepModel {
         let key = curvatures.map_or([f64::NAN; 3], |k| [k.a_per_m(), k.b_per_m(), normal_n]);
         let hit = cache.filter(|c| c.key == key);
         let (a, b, coefficients) = match (given.filter(|_| !needs_ellipse), hit) {
-            (Some(c), _) => (1.0, 1.0, c),
+            (Some(c), _) => (f64::NAN, f64::NAN, c),
             (None, Some(c)) => (c.a_m, c.b_m, c.coefficients),
             (None, None) => {
                 let k = curvatures.ok_or(WheelsetCreepError::NoEllipse {
@@ -169,13 +171,15 @@ impl CreepModel {
             eta: creepage[1],
             phi_per_m: creepage[2],
             normal_load_n: normal_n.max(f64::MIN_POSITIVE),
-            a_m: a,
-            b_m: b,
+            // A law without an ellipse takes none (its semi-axes are a placeholder).
+            a_m: if a.is_finite() { a } else { 1.0 },
+            b_m: if b.is_finite() { b } else { 1.0 },
             friction: self.friction,
             coefficients,
             speed_m_s,
         };
-        Ok((self.law.forces(&input), coefficients))
+        let axes = (a.is_finite() && b.is_finite()).then_some([a, b]);
+        Ok((self.law.forces(&input), coefficients, axes))
     }
 }
 
@@ -233,6 +237,8 @@ pub struct WheelResult {
     pub moment_n_m: [f64; 3],
     /// Kalker coefficients used.
     pub coefficients: CreepCoefficients,
+    /// Semi-axes `[a, b]` of the Hertz ellipse (a rolling), m, where one was computed.
+    pub semi_axes_m: Option<[f64; 2]>,
     /// The contact geometry.
     pub contact: WheelContact,
 }
@@ -420,7 +426,8 @@ pub(super) fn point_forces(
         0.0
     };
     let creepage = [slip[0] / k.v, dot(slip, t) / k.v, phi];
-    let (cf, coefficients) = creep.forces_cached(w.curvatures, normal, creepage, k.v, cache)?;
+    let (cf, coefficients, semi_axes_m) =
+        creep.forces_cached(w.curvatures, normal, creepage, k.v, cache)?;
     let n_eff = if effects.gravitational_stiffness {
         n
     } else {
@@ -443,6 +450,7 @@ pub(super) fn point_forces(
             m[2] + cf.mz_n_m * n[2],
         ],
         coefficients,
+        semi_axes_m,
         contact: *w,
     })
 }

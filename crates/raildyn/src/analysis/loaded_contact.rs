@@ -1,0 +1,377 @@
+//! The contact of a wheelset in a prescribed pose with a prescribed vertical load on each wheel:
+//! the form of the Manchester contact benchmark (Shackleton & Iwnicki 2008; its case in
+//! CONTACT's examples). The wheelset's lateral shift, yaw and roll are given (the roll, if not,
+//! from the rigid profile contact at that shift); each wheel's approach is solved so that the
+//! vertical force of its rail on it is the load; every patch reports its geometry, Hertz ellipse,
+//! creepages and forces, and each wheel the total force on its rail (docs/model.md §12.7).
+
+use crate::contact::ContactError;
+use crate::contact::elastic::{ElasticProfileContact, ElasticScratch, WheelPatches, WheelsetPose};
+use crate::creep::CreepForces;
+use crate::invalid::InvalidInput;
+use crate::vehicle::{
+    CreepModel, Effects, ElasticState, Motion, WheelForces, WheelsetError, elastic_wheelset_forces,
+};
+use serde::Serialize;
+
+/// The prescribed pose and load.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadCase {
+    /// `y`, lateral shift of the wheelset (+ to the left), m.
+    pub y_m: f64,
+    /// `α`, yaw (anticlockwise from above), rad.
+    pub yaw_rad: f64,
+    /// `ψ`, roll (left wheel up), rad; `None`: the rigid contact's at `y`.
+    pub roll_rad: Option<f64>,
+    /// `Q`, the vertical force of each rail on its wheel, N.
+    pub wheel_load_n: f64,
+    /// `V`, running speed, m/s.
+    pub speed_m_s: f64,
+    /// `Ω`, the wheelset's angular velocity about its axle, rad/s (rolling forward positive);
+    /// `None`: `V/r0`.
+    pub spin_rad_s: Option<f64>,
+}
+
+/// A vector in track axes (x along the track, y to the left, z up).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TrackVector {
+    /// Longitudinal.
+    pub x: f64,
+    /// Lateral, + to the left.
+    pub y: f64,
+    /// Vertical, + up.
+    pub z: f64,
+}
+
+/// One contact patch under load.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LoadedPatch {
+    /// S on the wheel profile (its load-weighted point), m.
+    pub wheel_position_m: f64,
+    /// s on the rail profile, m.
+    pub rail_position_m: f64,
+    /// Contact angle (direction of the patch's resultant normal force), rad.
+    pub contact_angle_rad: f64,
+    /// Rolling radius at the patch, m.
+    pub rolling_radius_m: f64,
+    /// Largest vertical interpenetration, m.
+    pub interpenetration_m: f64,
+    /// Extent across the wheel, m.
+    pub width_m: f64,
+    /// Hertz semi-axes `[a, b]` (a rolling), m, where the creep model has an ellipse.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub semi_axes_m: Option<[f64; 2]>,
+    /// Normal force, N.
+    pub normal_force_n: f64,
+    /// Creepages `[ξ, η, φ (1/m)]`.
+    pub creepage: [f64; 3],
+    /// Creep forces in the contact plane and the spin moment.
+    pub creep_forces: CreepForces,
+    /// Force of the wheel on the rail at this patch, track axes, N.
+    pub force_on_rail_n: TrackVector,
+}
+
+/// One wheel under load.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoadedWheel {
+    /// "left" or "right".
+    pub side: &'static str,
+    /// The height of the wheelset centre that gives this wheel its load, m (relative to the
+    /// rigid centred contact; each wheel is solved on its own, as the benchmark does).
+    pub centre_height_m: f64,
+    /// The patches, along the wheel (flange first).
+    pub patches: Vec<LoadedPatch>,
+    /// Total force of the wheel on its rail, track axes, N.
+    pub total_force_on_rail_n: TrackVector,
+    /// `Y/Q` of the wheel (Y the lateral force on the rail toward the field side).
+    pub y_over_q: f64,
+}
+
+/// The result.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoadedContact {
+    /// The pose's y, m.
+    pub y_m: f64,
+    /// Its yaw, rad.
+    pub yaw_rad: f64,
+    /// Its roll, rad.
+    pub roll_rad: f64,
+    /// Whether the roll is the rigid contact's (not given).
+    pub roll_from_rigid_contact: bool,
+    /// The vertical load on each wheel, N.
+    pub wheel_load_n: f64,
+    /// Speed, m/s.
+    pub speed_m_s: f64,
+    /// The wheelset's angular velocity about its axle, rad/s.
+    pub spin_rad_s: f64,
+    /// Left, right.
+    pub wheels: [LoadedWheel; 2],
+}
+
+/// Errors of the loaded contact.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum LoadedContactError {
+    /// An input breaks its rule.
+    #[error(transparent)]
+    Invalid(#[from] InvalidInput),
+    /// The contact geometry refused a pose.
+    #[error("{wheel} wheel: {source}")]
+    Geometry {
+        /// "left" or "right".
+        wheel: &'static str,
+        /// Why.
+        source: ContactError,
+    },
+    /// The creep forces failed.
+    #[error(transparent)]
+    Creep(#[from] WheelsetError),
+    /// No approach carries the load (the search for the height did not close).
+    #[error(
+        "{wheel} wheel: no approach found that carries {load_n} N (last vertical force {last_n:.1} N at a centre height of {height_m:e} m)"
+    )]
+    NoApproach {
+        /// "left" or "right".
+        wheel: &'static str,
+        /// The load asked for, N.
+        load_n: f64,
+        /// The last vertical force, N.
+        last_n: f64,
+        /// The last height, m.
+        height_m: f64,
+    },
+}
+
+/// The relative tolerance of each wheel's vertical force.
+const LOAD_TOLERANCE: f64 = 1e-9;
+
+/// Solves `case` on `elastic` with the creep model, effects and nominal rolling radius `r0_m`.
+pub fn solve(
+    elastic: &ElasticProfileContact,
+    creep: &CreepModel,
+    effects: Effects,
+    r0_m: f64,
+    case: &LoadCase,
+) -> Result<LoadedContact, LoadedContactError> {
+    let bad = |name: &'static str, v: f64, rule: &'static str| {
+        Err(InvalidInput::new(name, v, rule).into())
+    };
+    for (name, v) in [("y_m", case.y_m), ("yaw_rad", case.yaw_rad)] {
+        if !v.is_finite() {
+            return bad(name, v, "must be finite");
+        }
+    }
+    if let Some(r) = case.roll_rad.filter(|r| !r.is_finite()) {
+        return bad("roll_rad", r, "must be finite");
+    }
+    if !(case.wheel_load_n.is_finite() && case.wheel_load_n > 0.0) {
+        return bad(
+            "wheel_load_n",
+            case.wheel_load_n,
+            "must be positive and finite",
+        );
+    }
+    if !(case.speed_m_s.is_finite() && case.speed_m_s > 0.0) {
+        return bad("speed_m_s", case.speed_m_s, "must be positive and finite");
+    }
+    if let Some(w) = case.spin_rad_s.filter(|w| !(w.is_finite() && *w > 0.0)) {
+        return bad(
+            "spin_rad_s",
+            w,
+            "must be positive and finite (rolling forward)",
+        );
+    }
+    let rigid = elastic.wheelset().row(case.y_m);
+    let roll = match (case.roll_rad, &rigid) {
+        (Some(r), _) => r,
+        (None, Some(row)) => row.roll_rad,
+        (None, None) => {
+            return Err(LoadedContactError::Geometry {
+                wheel: "left",
+                source: ContactError::OutsideDomain {
+                    y_m: case.y_m,
+                    yaw_rad: case.yaw_rad,
+                    reason: "the rigid contact has no solution at this shift (give the roll)",
+                },
+            });
+        }
+    };
+    // A start of the height: the rigid contact's at y, else the centred one.
+    let z0 = rigid.map_or(0.0, |row| row.centre_height_m - elastic.centre_height_m());
+    let state = ElasticState {
+        y_m: case.y_m,
+        yaw_rad: case.yaw_rad,
+        roll_rad: roll,
+        // Ω = (V/r0)·(1 + ω).
+        spin_perturbation: case
+            .spin_rad_s
+            .map_or(0.0, |w| w * r0_m / case.speed_m_s - 1.0),
+    };
+    let motion = Motion {
+        speed_m_s: case.speed_m_s,
+        curvature_per_m: 0.0,
+    };
+    let mut scratch = ElasticScratch::default();
+    let mut wheel = |j: usize| -> Result<LoadedWheel, LoadedContactError> {
+        let (sigma, side) = if j == 0 {
+            (1.0, "left")
+        } else {
+            (-1.0, "right")
+        };
+        let at = |z: f64, scratch: &mut ElasticScratch| -> Result<_, LoadedContactError> {
+            let pose = WheelsetPose {
+                y_m: case.y_m,
+                z_m: z,
+                roll_rad: roll,
+                yaw_rad: case.yaw_rad,
+            };
+            let p = elastic.wheel(sigma, &pose, scratch).map_err(|source| {
+                LoadedContactError::Geometry {
+                    wheel: side,
+                    source,
+                }
+            })?;
+            let both = if j == 0 {
+                [&p, &WheelPatches::NONE]
+            } else {
+                [&WheelPatches::NONE, &p]
+            };
+            let f = elastic_wheelset_forces(both, &state, &motion, r0_m, creep, effects)?;
+            Ok((f.wheels[j], p))
+        };
+        let (z, forces, patches) =
+            height_for_load(case.wheel_load_n, z0, side, |z| at(z, &mut scratch))?;
+        Ok(loaded_wheel(side, z, &forces, &patches))
+    };
+    let wheels = [wheel(0)?, wheel(1)?];
+    Ok(LoadedContact {
+        y_m: case.y_m,
+        yaw_rad: case.yaw_rad,
+        roll_rad: roll,
+        roll_from_rigid_contact: case.roll_rad.is_none(),
+        wheel_load_n: case.wheel_load_n,
+        speed_m_s: case.speed_m_s,
+        spin_rad_s: case.spin_rad_s.unwrap_or(case.speed_m_s / r0_m),
+        wheels,
+    })
+}
+
+/// The centre height at which `eval`'s vertical force is `load`: bracketed from `z0` (steps of
+/// 20 µm doubling), then the Illinois method on the force, which falls monotonically with z.
+fn height_for_load(
+    load: f64,
+    z0: f64,
+    side: &'static str,
+    mut eval: impl FnMut(f64) -> Result<(WheelForces, WheelPatches), LoadedContactError>,
+) -> Result<(f64, WheelForces, WheelPatches), LoadedContactError> {
+    let mut f = |z: f64| -> Result<(f64, WheelForces, WheelPatches), LoadedContactError> {
+        let (w, p) = eval(z)?;
+        Ok((w.force_n()[2] - load, w, p))
+    };
+    let tol = LOAD_TOLERANCE * load;
+    let (mut a, mut fa) = (z0, f(z0)?);
+    if fa.0.abs() <= tol {
+        return Ok((a, fa.1, fa.2));
+    }
+    // Bracket: below the root the force exceeds the load.
+    let dir = if fa.0 < 0.0 { -1.0 } else { 1.0 };
+    let mut step = 2e-5;
+    let (mut b, mut fb) = (a, fa);
+    for _ in 0..40 {
+        (a, fa) = (b, fb);
+        b = a + dir * step;
+        fb = f(b)?;
+        if (fb.0 < 0.0) != (fa.0 < 0.0) || fb.0.abs() <= tol {
+            break;
+        }
+        step *= 2.0;
+    }
+    if fb.0.abs() <= tol {
+        return Ok((b, fb.1, fb.2));
+    }
+    if (fb.0 < 0.0) == (fa.0 < 0.0) {
+        return Err(LoadedContactError::NoApproach {
+            wheel: side,
+            load_n: load,
+            last_n: fb.0 + load,
+            height_m: b,
+        });
+    }
+    let mut last = 0i8;
+    for _ in 0..200 {
+        let m = a - fa.0 * (b - a) / (fb.0 - fa.0);
+        let m = if (m - a) * (m - b) < 0.0 {
+            m
+        } else {
+            0.5 * (a + b)
+        };
+        let fm = f(m)?;
+        if fm.0.abs() <= tol || (b - a).abs() < 1e-15 {
+            return Ok((m, fm.1, fm.2));
+        }
+        if (fm.0 < 0.0) == (fa.0 < 0.0) {
+            (a, fa) = (m, fm);
+            if last == -1 {
+                fb.0 *= 0.5;
+            }
+            last = -1;
+        } else {
+            (b, fb) = (m, fm);
+            if last == 1 {
+                fa.0 *= 0.5;
+            }
+            last = 1;
+        }
+    }
+    Err(LoadedContactError::NoApproach {
+        wheel: side,
+        load_n: load,
+        last_n: fa.0 + load,
+        height_m: a,
+    })
+}
+
+/// The wheel's report from its forces and patches (in the same order).
+fn loaded_wheel(
+    side: &'static str,
+    z: f64,
+    forces: &WheelForces,
+    patches: &WheelPatches,
+) -> LoadedWheel {
+    let on_rail = |f: [f64; 3]| TrackVector {
+        x: -f[0],
+        y: -f[1],
+        z: -f[2],
+    };
+    let list: Vec<LoadedPatch> = patches
+        .iter()
+        .zip(forces.iter())
+        .map(|(p, r)| LoadedPatch {
+            wheel_position_m: p.wheel_position_m,
+            rail_position_m: p.rail_position_m,
+            contact_angle_rad: p.contact.contact_angle_rad,
+            rolling_radius_m: p.contact.rolling_radius_m,
+            interpenetration_m: p.interpenetration_m,
+            width_m: p.width_m,
+            semi_axes_m: r.semi_axes_m,
+            normal_force_n: r.normal_force_n,
+            creepage: r.creepage,
+            creep_forces: r.creep_forces,
+            force_on_rail_n: on_rail(r.force_n),
+        })
+        .collect();
+    let total = on_rail(forces.force_n());
+    // Y toward the field side: left wheel's field side is +y.
+    let y = if side == "left" { total.y } else { -total.y };
+    LoadedWheel {
+        side,
+        centre_height_m: z,
+        patches: list,
+        total_force_on_rail_n: total,
+        y_over_q: if total.z != 0.0 {
+            y / -total.z
+        } else {
+            f64::NAN
+        },
+    }
+}
