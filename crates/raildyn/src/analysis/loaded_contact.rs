@@ -153,34 +153,7 @@ pub fn solve(
     r0_m: f64,
     case: &LoadCase,
 ) -> Result<LoadedContact, LoadedContactError> {
-    let bad = |name: &'static str, v: f64, rule: &'static str| {
-        Err(InvalidInput::new(name, v, rule).into())
-    };
-    for (name, v) in [("y_m", case.y_m), ("yaw_rad", case.yaw_rad)] {
-        if !v.is_finite() {
-            return bad(name, v, "must be finite");
-        }
-    }
-    if let Some(r) = case.roll_rad.filter(|r| !r.is_finite()) {
-        return bad("roll_rad", r, "must be finite");
-    }
-    if !(case.wheel_load_n.is_finite() && case.wheel_load_n > 0.0) {
-        return bad(
-            "wheel_load_n",
-            case.wheel_load_n,
-            "must be positive and finite",
-        );
-    }
-    if !(case.speed_m_s.is_finite() && case.speed_m_s > 0.0) {
-        return bad("speed_m_s", case.speed_m_s, "must be positive and finite");
-    }
-    if let Some(w) = case.spin_rad_s.filter(|w| !(w.is_finite() && *w > 0.0)) {
-        return bad(
-            "spin_rad_s",
-            w,
-            "must be positive and finite (rolling forward)",
-        );
-    }
+    check(case)?;
     let rigid = elastic.wheelset().row(case.y_m);
     let roll = match (case.roll_rad, &rigid) {
         (Some(r), _) => r,
@@ -254,6 +227,39 @@ pub fn solve(
         spin_rad_s: case.spin_rad_s.unwrap_or(case.speed_m_s / r0_m),
         wheels,
     })
+}
+
+/// The case's inputs against their rules.
+fn check(case: &LoadCase) -> Result<(), LoadedContactError> {
+    let bad = |name: &'static str, v: f64, rule: &'static str| {
+        Err(InvalidInput::new(name, v, rule).into())
+    };
+    for (name, v) in [("y_m", case.y_m), ("yaw_rad", case.yaw_rad)] {
+        if !v.is_finite() {
+            return bad(name, v, "must be finite");
+        }
+    }
+    if let Some(r) = case.roll_rad.filter(|r| !r.is_finite()) {
+        return bad("roll_rad", r, "must be finite");
+    }
+    if !(case.wheel_load_n.is_finite() && case.wheel_load_n > 0.0) {
+        return bad(
+            "wheel_load_n",
+            case.wheel_load_n,
+            "must be positive and finite",
+        );
+    }
+    if !(case.speed_m_s.is_finite() && case.speed_m_s > 0.0) {
+        return bad("speed_m_s", case.speed_m_s, "must be positive and finite");
+    }
+    if let Some(w) = case.spin_rad_s.filter(|w| !(w.is_finite() && *w > 0.0)) {
+        return bad(
+            "spin_rad_s",
+            w,
+            "must be positive and finite (rolling forward)",
+        );
+    }
+    Ok(())
 }
 
 /// The centre height at which `eval`'s vertical force is `load`: bracketed from `z0` (steps of

@@ -173,72 +173,12 @@ impl Equations<'_> {
         };
         let kc = self.motion.curvature_per_m;
         let (y, yaw) = (w[index::LATERAL], w[index::YAW]);
-        let geometry = |source| CurvingError::Geometry {
-            wheelset: i + 1,
-            source,
-        };
-        let contact_error = |source| CurvingError::Contact {
-            wheelset: i + 1,
-            source,
-        };
         let (forces, patches) = match &self.model.elastic {
             Some(elastic) => {
-                let pose = WheelsetPose {
-                    y_m: y,
-                    z_m: w[index::HEIGHT],
-                    roll_rad: w[index::ROLL],
-                    yaw_rad: yaw,
-                };
-                let patches = match known {
-                    Some([l, r]) => [l.with_yaw(1.0, yaw), r.with_yaw(-1.0, yaw)],
-                    None => {
-                        let mut gaps = self.gaps.borrow_mut();
-                        [
-                            elastic.wheel(1.0, &pose, &mut gaps).map_err(geometry)?,
-                            elastic.wheel(-1.0, &pose, &mut gaps).map_err(geometry)?,
-                        ]
-                    }
-                };
-                let state = ElasticState {
-                    y_m: y,
-                    yaw_rad: yaw,
-                    roll_rad: w[index::ROLL],
-                    spin_perturbation: w[index::SPIN],
-                };
-                let forces = elastic_wheelset_forces(
-                    [&patches[0], &patches[1]],
-                    &state,
-                    &self.motion,
-                    p.rolling_radius_m,
-                    &self.model.creep,
-                    self.model.effects,
-                )
-                .map_err(contact_error)?;
-                (forces, Some(patches))
+                let (f, p) = self.elastic_forces(i, elastic, w, known)?;
+                (f, Some(p))
             }
-            None => {
-                let contact = self.model.geometry.evaluate(y, yaw).map_err(geometry)?;
-                let state = WheelsetState {
-                    y_m: y,
-                    yaw_rad: yaw,
-                    spin_perturbation: w[index::SPIN],
-                    normal_n: [
-                        w[index::NORMAL_LEFT] * sc.normal,
-                        w[index::NORMAL_RIGHT] * sc.normal,
-                    ],
-                };
-                let forces = wheelset_forces(
-                    &contact,
-                    &state,
-                    &self.motion,
-                    p.rolling_radius_m,
-                    &self.model.creep,
-                    self.model.effects,
-                    &mut caches,
-                )
-                .map_err(contact_error)?;
-                (forces, None)
-            }
+            None => (self.rigid_forces(i, w, &mut caches)?, None),
         };
         // Primary springs: the wheelset against its seat on the frame (eq. 11), the seat's
         // offset from the chord `x²/(2Rc)` and its yaw `x/Rc` relative to the local track.
@@ -260,6 +200,98 @@ impl Equations<'_> {
             patches,
             primary_lateral_n,
             primary_yaw_n_m,
+        })
+    }
+
+    /// The wheel–rail forces of wheelset `i` in elastic contact at its own unknowns `w` (the
+    /// patches computed, or `known` moved by the yaw).
+    fn elastic_forces(
+        &self,
+        i: usize,
+        elastic: &crate::contact::elastic::ElasticProfileContact,
+        w: [f64; index::PER_WHEELSET],
+        known: Option<&[WheelPatches; 2]>,
+    ) -> Result<(WheelsetForces, [WheelPatches; 2]), CurvingError> {
+        let (y, yaw) = (w[index::LATERAL], w[index::YAW]);
+        let geometry = |source| CurvingError::Geometry {
+            wheelset: i + 1,
+            source,
+        };
+        let pose = WheelsetPose {
+            y_m: y,
+            z_m: w[index::HEIGHT],
+            roll_rad: w[index::ROLL],
+            yaw_rad: yaw,
+        };
+        let patches = match known {
+            Some([l, r]) => [l.with_yaw(1.0, yaw), r.with_yaw(-1.0, yaw)],
+            None => {
+                let mut gaps = self.gaps.borrow_mut();
+                [
+                    elastic.wheel(1.0, &pose, &mut gaps).map_err(geometry)?,
+                    elastic.wheel(-1.0, &pose, &mut gaps).map_err(geometry)?,
+                ]
+            }
+        };
+        let state = ElasticState {
+            y_m: y,
+            yaw_rad: yaw,
+            roll_rad: w[index::ROLL],
+            spin_perturbation: w[index::SPIN],
+        };
+        let forces = elastic_wheelset_forces(
+            [&patches[0], &patches[1]],
+            &state,
+            &self.motion,
+            self.model.bogie.rolling_radius_m,
+            &self.model.creep,
+            self.model.effects,
+        )
+        .map_err(|source| CurvingError::Contact {
+            wheelset: i + 1,
+            source,
+        })?;
+        Ok((forces, patches))
+    }
+
+    /// The wheel–rail forces of wheelset `i` in rigid contact at its own unknowns `w`.
+    fn rigid_forces(
+        &self,
+        i: usize,
+        w: [f64; index::PER_WHEELSET],
+        caches: &mut [Option<ContactCache>; 2],
+    ) -> Result<WheelsetForces, CurvingError> {
+        let (y, yaw) = (w[index::LATERAL], w[index::YAW]);
+        let contact =
+            self.model
+                .geometry
+                .evaluate(y, yaw)
+                .map_err(|source| CurvingError::Geometry {
+                    wheelset: i + 1,
+                    source,
+                })?;
+        let sc = &self.scales;
+        let state = WheelsetState {
+            y_m: y,
+            yaw_rad: yaw,
+            spin_perturbation: w[index::SPIN],
+            normal_n: [
+                w[index::NORMAL_LEFT] * sc.normal,
+                w[index::NORMAL_RIGHT] * sc.normal,
+            ],
+        };
+        wheelset_forces(
+            &contact,
+            &state,
+            &self.motion,
+            self.model.bogie.rolling_radius_m,
+            &self.model.creep,
+            self.model.effects,
+            caches,
+        )
+        .map_err(|source| CurvingError::Contact {
+            wheelset: i + 1,
+            source,
         })
     }
 }
