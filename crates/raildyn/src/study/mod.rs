@@ -5,6 +5,7 @@ pub mod figure;
 pub mod paper_curving;
 pub mod paper_profiles;
 pub mod paper_stability;
+pub mod profile_curving;
 pub mod report;
 mod report_verdicts;
 pub mod sweep;

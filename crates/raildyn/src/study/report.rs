@@ -11,6 +11,7 @@ use super::paper_stability::{
     PAPER_CONICITIES, StabilityCurve, StabilityPoint, TABLE1_BETA_RAD, TABLE1_VC_M_S,
     critical_speed_vs_inclination,
 };
+use super::profile_curving::{ProfileCurving, profile_curving};
 use super::report_verdicts::verdicts;
 use crate::analysis::stability::{CriticalSpeed, StabilityError};
 use crate::config::{Config, ConfigError, Param};
@@ -153,6 +154,8 @@ pub struct PaperStudy {
     pub equivalent_conicity: f64,
     /// The measured-profile section.
     pub profiles: ProfileSection,
+    /// Curving on real profiles (its figures are among `figures`).
+    pub profile_curving: ProfileCurving,
 }
 
 /// The search range of the free wheelset's critical speed in Figures 10–11 and Table 1, m/s.
@@ -391,6 +394,7 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
     let free_vc = free.critical_speed(1.0, 300.0, 40)?;
     let equivalent_conicity = free_model.centred_contact()?.conicity;
     let profiles = profile_section(cfg)?;
+    let profile_curving = profile_curving(cfg)?;
 
     let mut figures = curving_figures(&curving);
     figures.push(figure(
@@ -424,6 +428,7 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
         profiles.contact_angle.clone(),
         "y_mm,contact_angle_rad",
     ));
+    figures.extend(profile_curving.figures.iter().cloned());
     let verdicts = verdicts(&curving, &curves, &table1);
     Ok(PaperStudy {
         on_defaults: *cfg == Config::default(),
@@ -435,6 +440,7 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
         free_wheelset: free_vc,
         equivalent_conicity,
         profiles,
+        profile_curving,
     })
 }
 
@@ -464,7 +470,10 @@ mod tests {
             fig11.title,
             "Figure 11: free wheelset Vc versus β (W = 10 000 kg)"
         );
-        assert_eq!(s.figures.len(), 9);
+        // Figures 5–11, the root locus, the profiles' contact angle, curving on profiles (4).
+        assert_eq!(s.figures.len(), 13);
+        assert_eq!(s.profile_curving.law, "polach");
+        assert!(s.profile_curving.rows.iter().all(|r| r.flange_below_m.is_some()));
         assert_eq!(s.verdicts.len(), 8);
         assert_eq!(s.table1.len(), 5);
         assert_eq!(s.config.wheelset.load_kg, 10_000.0);

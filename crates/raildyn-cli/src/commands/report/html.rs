@@ -1,6 +1,8 @@
 //! The report as one self-contained HTML page (figures inlined as SVG).
 
-use super::{critical, esc, jumps, profile_cells, raildyn_column, strip_xml_header};
+use super::{
+    critical, esc, jumps, profile_cells, profile_curving_text, raildyn_column, strip_xml_header,
+};
 use raildyn::study::report::PaperStudy;
 use std::fmt::Write as _;
 
@@ -80,8 +82,9 @@ fn profiles(s: &mut String, study: &PaperStudy) {
     s.push_str("</table>\n");
     let _ = writeln!(
         s,
-        "<p>At 1:40 with roll the contact point jumps at: {}. The figure <code>profiles</code> shows the contact angle of both wheels; the flange contact is the jump to δ ≈ 1 rad. Curving on these profiles stops where a wheelset reaches a jump (two-point contact, not modelled): at 1:40 already at Rc ≈ 26 km. Not cross-checked against CONTACT's benchmark outputs (docs/VALIDATION.md).</p>",
-        esc(&jumps(study))
+        "<p>At 1:40 with roll the contact point jumps at: {}. The figure <code>profiles</code> shows the contact angle of both wheels; the flange contact is the jump to δ ≈ 1 rad. The rigid contact has one point per wheel and no equilibrium at a jump; curving runs on the elastic multi-point contact, which shares the load between the touches.</p>\n<h2>Curving on real profiles</h2>\n<p>{} Figures <code>curving_profiles_y</code>, <code>_attack</code>, <code>_yq</code>, <code>_sumy</code>.</p>",
+        esc(&jumps(study)),
+        esc(&profile_curving_text(study))
     );
 }
 

@@ -1,6 +1,6 @@
 //! The report as Markdown (figures linked as PNG).
 
-use super::{jumps, profile_cells, raildyn_column};
+use super::{jumps, profile_cells, profile_curving_text, raildyn_column};
 use raildyn::study::report::PaperStudy;
 use std::fmt::Write as _;
 
@@ -11,8 +11,9 @@ fn profiles(s: &mut String, study: &PaperStudy) {
     }
     let _ = writeln!(
         s,
-        "\nAt 1:40 with roll the contact point jumps at: {}. Curving on these profiles stops where a wheelset reaches a jump (two-point contact, not modelled).",
-        jumps(study)
+        "\nAt 1:40 with roll the contact point jumps at: {}. The rigid contact has one point per wheel and no equilibrium at a jump; curving runs on the elastic multi-point contact, which shares the load between the touches.\n\n## Curving on real profiles\n\n{} Figures: curving_profiles_y, _attack, _yq, _sumy (above).",
+        jumps(study),
+        profile_curving_text(study)
     );
 }
 

@@ -213,6 +213,39 @@ fn profile_cells(r: &raildyn::study::paper_profiles::ProfileRow) -> [String; 5] 
     ]
 }
 
+/// The curving-on-profiles paragraph: the law, and per inclination where the leading wheelset
+/// runs in flange contact and its outer wheel's largest Y/Q and axle's ΣY against the limits.
+fn profile_curving_text(study: &PaperStudy) -> String {
+    let c = &study.profile_curving;
+    let rows: Vec<String> = c
+        .rows
+        .iter()
+        .map(|r| {
+            format!(
+                "at {} the leading wheelset runs in flange contact {}, its outer wheel's Y/Q reaches {:.2} (at {:.0} m) and its ΣY {:.1} kN (at {:.0} m)",
+                r.inclination,
+                r.flange_below_m
+                    .map_or("nowhere in 100–3,000 m".to_string(), |f| format!("up to Rc = {f:.0} m")),
+                r.max_y_over_q.0,
+                r.max_y_over_q.1,
+                r.max_sum_y_n.0 * 1e-3,
+                r.max_sum_y_n.1,
+            )
+        })
+        .collect();
+    format!(
+        "The paper's bogie on S1002/60E1 with the elastic multi-point contact (contact.normal = \"auto\"), at the configuration's speed and cant, Rc from 100 to 3,000 m, creep law {}{}: {}. Limits drawn: Nadal's {:.3} for a 70° flank at μ = {}, Prud'homme's {:.1} kN. Validated against CONTACT on the Manchester benchmark case A-2.2 (docs/VALIDATION.md).",
+        c.law,
+        c.law_note
+            .as_ref()
+            .map_or(String::new(), |n| format!(" ({n})")),
+        rows.join("; "),
+        c.nadal_limit,
+        study.config.creep.friction_coefficient,
+        c.prudhomme_limit_n * 1e-3,
+    )
+}
+
 /// The 1:40 contact jumps, as a list.
 fn jumps(study: &PaperStudy) -> String {
     study

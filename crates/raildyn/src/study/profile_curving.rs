@@ -1,0 +1,234 @@
+//! The report's section "curving on real profiles": the paper's bogie on S1002/60E1 at 1:20 and
+//! 1:40 with the elastic multi-point contact, versus the curve radius from 100 to 3,000 m at the
+//! config's speed and cant: the wheelsets' lateral displacement and angle of attack, the outer
+//! wheels' Y/Q against Nadal's limit of S1002's 70° flank, the axles' ΣY against Prud'homme's
+//! limit, and where the leading wheelset runs in flange contact.
+
+use super::figure::{Figure, Series};
+use super::report::StudyError;
+use crate::analysis::curving::{self, CurveCase, CurvingResult};
+use crate::config::{Config, CreepLawName, Param, ParamValue};
+use crate::model::Model;
+use serde::Serialize;
+
+/// The radii of the section, m: 100 to 3,000 m by 25 m.
+fn radii() -> Vec<f64> {
+    (0..=116).map(|i| 100.0 + 25.0 * i as f64).collect()
+}
+
+/// S1002's flank angle for the Nadal limit drawn, rad: 70°.
+const FLANK_RAD: f64 = 70.0 * std::f64::consts::PI / 180.0;
+
+/// One inclination's curves.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ProfileCurvingRow {
+    /// "1:20", "1:40".
+    pub inclination: &'static str,
+    /// The largest radius at which the leading wheelset is in flange contact, m (`None`: none).
+    pub flange_below_m: Option<f64>,
+    /// The largest Y/Q of the leading outer wheel, and its radius (m).
+    pub max_y_over_q: (f64, f64),
+    /// The largest ΣY of the leading axle, N, and its radius (m).
+    pub max_sum_y_n: (f64, f64),
+}
+
+/// The section.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ProfileCurving {
+    /// The creep law used.
+    pub law: &'static str,
+    /// Why it is not the config's, if it is not.
+    pub law_note: Option<String>,
+    /// Per inclination.
+    pub rows: Vec<ProfileCurvingRow>,
+    /// Nadal's limit of a 70° flank at the config's μ.
+    pub nadal_limit: f64,
+    /// Prud'homme's limit 10 kN + P/3, N.
+    pub prudhomme_limit_n: f64,
+    /// The figures (`curving_profiles_y`, `_attack`, `_yq`, `_sumy`).
+    pub figures: Vec<Figure>,
+}
+
+fn bad(e: impl std::fmt::Display) -> StudyError {
+    StudyError::Profiles(e.to_string())
+}
+
+/// One inclination: the results along the radii (warm-started from the largest down).
+fn along(cfg: &Config, beta: f64) -> Result<Vec<(f64, CurvingResult)>, StudyError> {
+    let c = cfg
+        .with_all([
+            (Param::ContactModel, "profiles".into()),
+            (Param::TrackRailInclinationRad, ParamValue::Number(beta)),
+        ])
+        .map_err(|e| bad(e.report(None)))?;
+    let model = Model::new(c).map_err(bad)?;
+    let bogie = model.bogie().map_err(bad)?;
+    let base = model.curve_case();
+    let mut warm = None;
+    let mut out = Vec::new();
+    for &r in radii().iter().rev() {
+        let case = CurveCase {
+            radius_m: r,
+            ..base
+        };
+        let res = curving::solve(&bogie, &case, warm.as_ref())
+            .map_err(|e| bad(format!("Rc = {r} m: {e}")))?;
+        warm = Some(res.state);
+        out.push((r, res));
+    }
+    out.reverse();
+    Ok(out)
+}
+
+/// The section on `cfg` (its speed, cant, gauge, back-to-back, vehicle); the config's creep law
+/// unless it is the linear one, which does not saturate (Polach's law then, with the config's
+/// friction).
+pub fn profile_curving(cfg: &Config) -> Result<ProfileCurving, StudyError> {
+    let (cfg, law, law_note) = if cfg.creep.law == CreepLawName::Linear {
+        let c = cfg
+            .with(Param::CreepLaw, "polach")
+            .map_err(|e| bad(e.report(None)))?;
+        (
+            c,
+            "polach",
+            Some(
+                "the configuration's linear law does not saturate, and in flange contact it asks several times μN of the wheels: Polach's law with the configuration's friction instead".to_string(),
+            ),
+        )
+    } else {
+        (cfg.clone(), cfg.creep.law.as_str(), None)
+    };
+    let mu = cfg.creep.friction_coefficient;
+    let t = FLANK_RAD.tan();
+    let nadal_limit = (t - mu) / (1.0 + mu * t);
+    let mut figures: Vec<[Vec<Series>; 4]> = Vec::new();
+    let mut rows = Vec::new();
+    let mut prudhomme = 0.0;
+    for (name, beta) in [
+        ("1:20", (1.0f64 / 20.0).atan()),
+        ("1:40", (1.0f64 / 40.0).atan()),
+    ] {
+        let results = along(&cfg, beta)?;
+        prudhomme = results[0].1.wheelsets[0].prudhomme_limit_n;
+        let series = |label: &str, f: &dyn Fn(&CurvingResult) -> [f64; 2]| -> Vec<Series> {
+            ["leading", "trailing"]
+                .iter()
+                .enumerate()
+                .map(|(i, w)| Series {
+                    label: format!("{w} {label} {name}"),
+                    points: results.iter().map(|(r, res)| (*r, f(res)[i])).collect(),
+                    dashed: i == 1,
+                })
+                .collect()
+        };
+        // Outward: −y in a left-hand curve.
+        let mut y = series("", &|r| r.wheelsets.each_ref().map(|w| -w.lateral_m * 1e3));
+        y.push(Series {
+            label: format!("leading in flange contact {name}"),
+            points: results
+                .iter()
+                .map(|(r, res)| {
+                    let w = &res.wheelsets[0];
+                    (
+                        *r,
+                        if w.flange_contact {
+                            -w.lateral_m * 1e3
+                        } else {
+                            f64::NAN
+                        },
+                    )
+                })
+                .collect(),
+            dashed: false,
+        });
+        let attack = series("", &|r| {
+            r.wheelsets.each_ref().map(|w| w.angle_of_attack_rad * 1e3)
+        });
+        // The outer (right) wheels in a left-hand curve.
+        let yq = series("outer", &|r| {
+            r.wheelsets.each_ref().map(|w| w.wheels[1].y_over_q)
+        });
+        let sumy = series("", &|r| {
+            r.wheelsets.each_ref().map(|w| w.sum_y_outward_n * 1e-3)
+        });
+        let flange_below_m = results
+            .iter()
+            .filter(|(_, res)| res.wheelsets[0].flange_contact)
+            .map(|(r, _)| *r)
+            .fold(None, |m: Option<f64>, r| Some(m.map_or(r, |m| m.max(r))));
+        let max_by =
+            |f: &dyn Fn(&CurvingResult) -> f64| {
+                results.iter().map(|(r, res)| (f(res), *r)).fold(
+                    (f64::NEG_INFINITY, 0.0),
+                    |m, v| if v.0 > m.0 { v } else { m },
+                )
+            };
+        rows.push(ProfileCurvingRow {
+            inclination: name,
+            flange_below_m,
+            max_y_over_q: max_by(&|r| r.wheelsets[0].wheels[1].y_over_q),
+            max_sum_y_n: max_by(&|r| r.wheelsets[0].sum_y_outward_n),
+        });
+        figures.push([y, attack, yq, sumy]);
+    }
+    let line = |label: &str, v: f64| Series {
+        label: label.into(),
+        points: radii().iter().map(|&r| (r, v)).collect(),
+        dashed: true,
+    };
+    let mut sets: [Vec<Series>; 4] = Default::default();
+    for f in figures {
+        for (k, s) in f.into_iter().enumerate() {
+            sets[k].extend(s);
+        }
+    }
+    let [y, attack, mut yq, mut sumy] = sets;
+    yq.push(line("Nadal limit, 70° flank", nadal_limit));
+    sumy.push(line("Prud'homme limit 10 kN + P/3", prudhomme * 1e-3));
+    let fig = |id: &str, title: &str, y_label: &str, series: Vec<Series>, column: &str| Figure {
+        id: id.into(),
+        title: format!("Curving on S1002/60E1 ({law}): {title}"),
+        x_label: "Rc [m]".into(),
+        y_label: y_label.into(),
+        log_x: true,
+        series,
+        columns: format!("curve_radius_m,{column}"),
+    };
+    Ok(ProfileCurving {
+        law,
+        law_note,
+        rows,
+        nadal_limit,
+        prudhomme_limit_n: prudhomme,
+        figures: vec![
+            fig(
+                "curving_profiles_y",
+                "lateral displacement outward",
+                "y outward [mm]",
+                y,
+                "lateral_outward_mm",
+            ),
+            fig(
+                "curving_profiles_attack",
+                "angle of attack",
+                "angle of attack [mrad]",
+                attack,
+                "angle_of_attack_mrad",
+            ),
+            fig(
+                "curving_profiles_yq",
+                "Y/Q of the outer wheels",
+                "Y/Q",
+                yq,
+                "y_over_q",
+            ),
+            fig(
+                "curving_profiles_sumy",
+                "ΣY of the axles",
+                "ΣY [kN]",
+                sumy,
+                "sum_y_kn",
+            ),
+        ],
+    })
+}
