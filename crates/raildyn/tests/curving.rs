@@ -18,11 +18,20 @@ fn solve(sets: &[&str]) -> CurvingResult {
         .unwrap()
 }
 
+/// [`solve`] on the paper's treads without a flange (`contact.flange = false`): the paper's
+/// model, whose findings the tests below check.
+fn paper(sets: &[&str]) -> CurvingResult {
+    let mut all = vec!["contact.flange=false"];
+    all.extend_from_slice(sets);
+    solve(&all)
+}
+
 /// The textbook set-up of the closed forms: conical wheels λ = 0.15 on knife edges, r0 = 0.45,
 /// l = 0.75, f11 = f22 = 10 MN, no gravitational stiffness or spin, a = 1.25 m, R = 1000 m, no
-/// secondary yaw restraint, a_q = 0 (balanced cant).
+/// secondary yaw restraint, a_q = 0 (balanced cant), no flange (the closed forms' cones go on).
 fn textbook(primary: &[&str]) -> CurvingResult {
     let mut sets = vec![
+        "contact.flange=false",
         "contact.model=conical",
         "contact.equivalent_conicity=0.15",
         "wheelset.rolling_radius_m=0.45",
@@ -153,13 +162,13 @@ fn equilibrium_balances_the_loads() {
     assert!((lat - want).abs() < 1e-5 * want, "{lat} vs {want}");
 }
 
-// ---- The paper's findings (§2.3.2), default parameters ----
+// ---- The paper's findings (§2.3.2), default parameters, the paper's flangeless treads ----
 
 #[test]
 fn paper_leading_wheelset_outward_trailing_near_centre_holds() {
     // "y*11 is always positive, y*12 negative; the leading wheelset moves towards the outside".
     for rc in ["200", "500", "1000", "3000"] {
-        let r = solve(&[&format!("track.curve_radius_m={rc}")]);
+        let r = paper(&[&format!("track.curve_radius_m={rc}")]);
         let [lead, trail] = &r.wheelsets;
         assert!(lead.lateral_rel_pure_rolling_outward_m > 0.0, "Rc {rc}");
         assert!(trail.lateral_rel_pure_rolling_outward_m < 0.0, "Rc {rc}");
@@ -176,7 +185,7 @@ fn paper_displacement_falls_with_curve_radius_holds() {
     let y: Vec<f64> = ["200", "500", "1000", "3000"]
         .iter()
         .map(|rc| {
-            solve(&[&format!("track.curve_radius_m={rc}")]).wheelsets[0]
+            paper(&[&format!("track.curve_radius_m={rc}")]).wheelsets[0]
                 .lateral_rel_pure_rolling_outward_m
         })
         .collect();
@@ -189,7 +198,7 @@ fn paper_displacement_grows_with_kx_holds() {
     let y: Vec<f64> = ["1e6", "5e6", "2e7", "4e7", "1e8"]
         .iter()
         .map(|k| {
-            solve(&[
+            paper(&[
                 "track.curve_radius_m=500",
                 &format!("primary.longitudinal_stiffness_n_m={k}"),
             ])
@@ -207,7 +216,7 @@ fn paper_displacement_falls_with_conicity_and_small_conicity_flanges_holds() {
     let runs: Vec<CurvingResult> = ["0.05", "0.1", "0.2", "0.3", "0.4"]
         .iter()
         .map(|g| {
-            solve(&[
+            paper(&[
                 "track.curve_radius_m=500",
                 &format!("contact.equivalent_conicity={g}"),
             ])
@@ -246,7 +255,7 @@ fn paper_inclination_reduces_displacement_is_contradicted() {
                 ];
                 s.extend(fx.iter().map(|x| x.to_string()));
                 let s: Vec<&str> = s.iter().map(String::as_str).collect();
-                solve(&s).wheelsets[0].lateral_rel_pure_rolling_outward_m
+                paper(&s).wheelsets[0].lateral_rel_pure_rolling_outward_m
             })
             .collect();
         assert!(y[3] > y[0] * 1.5, "{fx:?}: {y:?}");
@@ -259,7 +268,7 @@ fn paper_yaw_grows_with_inclination_holds_for_the_trailing_wheelset() {
     // yaw grows (0.57 → 1.00 mrad, β 0 → 35°, Rc = 500 m, Kx = 5e6); the leading wheelset stays
     // nearly radial (|α11| < 0.2 mrad) and changes sign, so the claim holds for α12 only.
     let run = |b: &str| {
-        solve(&[
+        paper(&[
             "track.curve_radius_m=500",
             &format!("track.rail_inclination_rad={b}"),
         ])
@@ -267,6 +276,51 @@ fn paper_yaw_grows_with_inclination_holds_for_the_trailing_wheelset() {
     let (b0, b35) = (run("0"), run("0.611"));
     assert!(b35.wheelsets[1].yaw_rad > 1.5 * b0.wheelsets[1].yaw_rad);
     assert!(b0.wheelsets[0].yaw_rad.abs() < 2e-4 && b35.wheelsets[0].yaw_rad.abs() < 2e-4);
+}
+
+#[test]
+fn the_analytic_flange_holds_the_wheelset_at_the_clearance() {
+    // With the flange (the default), where the paper's tread lets the leading wheelset run past
+    // the 7 mm clearance (Rc = 200 m: 7.12 mm beyond its pure-rolling offset; γe = 0.05 at 500 m:
+    // 20 mm) it stops within 0.3 mm past it, in flange contact; where it stays clear the results
+    // are the paper model's to 1e-12 m (no flange force).
+    for (sets, clear) in [
+        (vec!["track.curve_radius_m=200"], false),
+        (
+            vec![
+                "track.curve_radius_m=500",
+                "contact.equivalent_conicity=0.05",
+            ],
+            false,
+        ),
+        (vec!["track.curve_radius_m=500"], true),
+        (vec!["track.curve_radius_m=3000"], true),
+    ] {
+        let (with, without) = (solve(&sets), paper(&sets));
+        let lead = &with.wheelsets[0];
+        if clear {
+            assert!(!lead.flange_contact);
+            for (a, b) in with.wheelsets.iter().zip(&without.wheelsets) {
+                assert!((a.lateral_m - b.lateral_m).abs() < 1e-12, "{sets:?}");
+                assert!((a.yaw_rad - b.yaw_rad).abs() < 1e-12, "{sets:?}");
+            }
+        } else {
+            assert!(without.wheelsets[0].lateral_m.abs() > 7.5e-3, "{sets:?}");
+            assert!(lead.flange_contact, "{sets:?}");
+            assert!(
+                lead.lateral_m.abs() > 7e-3 && lead.lateral_m.abs() < 7.3e-3,
+                "{sets:?}: {}",
+                lead.lateral_m
+            );
+            // Its outer wheel carries the flange's patch at the flank angle (70°).
+            let outer = &lead.wheels[1];
+            assert!(
+                (outer.nadal_limit.unwrap() - 1.1183).abs() < 1e-3,
+                "{:?}",
+                outer.nadal_limit
+            );
+        }
+    }
 }
 
 // ---- Bad input ----

@@ -109,6 +109,15 @@ pub struct Contact {
     /// virtual-penetration methods of non-Hertzian contact take about 0.55 for the patch's
     /// shape (Kik & Piotrowski 2008). Default 1.
     pub penetration_reduction: f64,
+    /// Whether the analytic models (two arcs, cone) have a flange: `true` (default) gives them
+    /// one at `flangeway_clearance_m` with the flank angle `flange_angle_rad`; `false` keeps the
+    /// paper's treads without end (their wheelsets then run past the clearance unhindered).
+    /// Real profiles have their own.
+    pub flange: bool,
+    /// `γ_f`, the flank angle of the flange the analytic models get (two arcs, cone), rad: it
+    /// touches the rail's gauge corner past `flangeway_clearance_m`, loaded by Hertz for its
+    /// approach (docs/model.md §12.8). Default 70° (1.2217 rad), S1002's flank.
+    pub flange_angle_rad: f64,
 }
 
 /// How the normal contact is modelled (`contact.normal`).
@@ -161,6 +170,8 @@ impl Default for Contact {
             rail_profile_smoothing_m: None,
             normal: NormalContact::Auto,
             penetration_reduction: 1.0,
+            flange: true,
+            flange_angle_rad: 70.0f64.to_radians(),
         }
     }
 }

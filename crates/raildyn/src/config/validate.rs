@@ -227,6 +227,13 @@ fn validate_contact(c: &Config) -> Result<(), ConfigError> {
             "must lie between 1 m and the track gauge",
         ));
     }
+    if !(k.flange_angle_rad > 0.0 && k.flange_angle_rad < 0.5 * std::f64::consts::PI) {
+        return Err(ConfigError::invalid(
+            "contact.flange_angle_rad",
+            k.flange_angle_rad,
+            "must lie between 0 and π/2 (1.5708 rad)",
+        ));
+    }
     if !(k.penetration_reduction > 0.0 && k.penetration_reduction <= 1.0) {
         return Err(ConfigError::invalid(
             "contact.penetration_reduction",

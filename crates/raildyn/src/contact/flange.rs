@@ -1,12 +1,16 @@
-//! Flange contact: when a wheel is said to run on its flange.
+//! Flange contact: when a wheel is said to run on its flange, and the flange the analytic models
+//! are given.
 //!
-//! The analytic models (two arcs, cone) have no flange: their tread goes on for ever, so the
-//! flange is flagged where the wheelset's shift reaches the flangeway clearance. Real profiles
-//! have one, and their contact reaches it by a steep rise of the contact angle; it is flagged by
-//! the angle. Without wheelset roll (EN 15302) the flange is told by where the contact lies on
-//! the wheel. (Elastic multi-point contact, which carries the flange's load, is issue 12.)
+//! The analytic models' treads (two arcs, cone) go on for ever. They get a flange
+//! ([`FlangeContact`]): a straight flank at the flange angle (`contact.flange_angle_rad`, 70°,
+//! S1002's) that touches the rail's gauge corner once the wheelset's shift toward that rail
+//! passes the flangeway clearance (`contact.flangeway_clearance_m`), its normal approach
+//! `δ = (σ·y − c)·sin γ_f` loading it elastically (Hertz, in `vehicle::wheelset`). Real profiles
+//! have their own flange, reached by a steep rise of the contact angle; flagged by the angle.
+//! Without wheelset roll (EN 15302) the flange is told by where the contact lies on the wheel.
 
-use super::WheelsetContact;
+use super::{ContactCurvatures, WheelContact, WheelsetContact};
+use crate::invalid::InvalidInput;
 
 /// A contact angle above this is on the flange, rad: 0.5 (29°), a convention. On S1002/60E1
 /// (1435/1360) the contact angles up to |y| = 4 mm stay at or below 0.26 rad (0.10 at 1:40, 0.01
@@ -59,5 +63,105 @@ impl FlangeCriterion {
                 contact.right.contact_angle_rad,
             ],
         )
+    }
+}
+
+/// The analytic flange's contact point: 16.5 mm above the tape circle and 40 mm inboard of it, on
+/// the straight flank, against the gauge corner's R13 — S1002's flank on UIC60's gauge corner
+/// where CONTACT puts it at the Manchester benchmark's 6.5 mm (case, right wheel: YCP(W) =
+/// −40.26 mm, ZCP(W) = 16.52 mm), and 60E1's gauge-corner radius.
+pub const FLANGE_RADIUS_INCREASE_M: f64 = 0.0165;
+/// See [`FLANGE_RADIUS_INCREASE_M`], m.
+pub const FLANGE_INBOARD_M: f64 = 0.040;
+/// See [`FLANGE_RADIUS_INCREASE_M`], m.
+pub const GAUGE_CORNER_RADIUS_M: f64 = 0.013;
+
+/// The flange of an analytic wheel: where it touches and how deep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlangeContact {
+    /// `c`, the shift toward a rail at which its wheel's flange touches, m.
+    pub clearance_m: f64,
+    /// `γ_f`, the flank angle, rad.
+    pub angle_rad: f64,
+    /// `r0`, the tape-circle radius, m.
+    pub rolling_radius_m: f64,
+    /// `e0`, the tape circle's distance from the wheelset centre, m.
+    pub tape_circle_m: f64,
+}
+
+impl FlangeContact {
+    /// The flange at `clearance_m` with flank angle `angle_rad` on wheels of tape-circle radius
+    /// `r0` at `±e0`.
+    pub fn new(clearance_m: f64, angle_rad: f64, r0: f64, e0: f64) -> Result<Self, InvalidInput> {
+        if !(clearance_m.is_finite() && clearance_m > 0.0) {
+            return Err(InvalidInput::new(
+                "contact.flangeway_clearance_m",
+                clearance_m,
+                "must be positive and finite",
+            ));
+        }
+        if !(angle_rad.is_finite() && angle_rad > 0.0 && angle_rad < 0.5 * std::f64::consts::PI) {
+            return Err(InvalidInput::new(
+                "contact.flange_angle_rad",
+                angle_rad,
+                "must lie between 0 and π/2",
+            ));
+        }
+        Ok(Self {
+            clearance_m,
+            angle_rad,
+            rolling_radius_m: r0,
+            tape_circle_m: e0,
+        })
+    }
+
+    /// The flange contact of wheel `sigma` (+1 left, −1 right) at shift `y_m` and yaw `yaw_rad`
+    /// where the flange touches: its contact (the flank's angle, the point's radius and lateral
+    /// position, the yaw's longitudinal lead `X = −σ·α·(e − r·tan γ_f)`, the flank straight
+    /// across and the gauge corner's curvature) and its normal approach, m.
+    pub fn wheel(&self, sigma: f64, y_m: f64, yaw_rad: f64) -> Option<(WheelContact, f64)> {
+        let d = sigma * y_m - self.clearance_m;
+        if d.is_nan() || d <= 0.0 {
+            return None;
+        }
+        let r = self.rolling_radius_m + FLANGE_RADIUS_INCREASE_M;
+        let e = self.tape_circle_m - FLANGE_INBOARD_M;
+        let (s, c) = self.angle_rad.sin_cos();
+        Some((
+            WheelContact {
+                rolling_radius_m: r,
+                lateral_position_m: e,
+                contact_angle_rad: self.angle_rad,
+                longitudinal_position_m: -sigma * yaw_rad * (e - r * s / c),
+                curvatures: Some(ContactCurvatures {
+                    wheel_rolling_per_m: c / r,
+                    wheel_lateral_per_m: 0.0,
+                    rail_rolling_per_m: 0.0,
+                    rail_lateral_per_m: 1.0 / GAUGE_CORNER_RADIUS_M,
+                }),
+            },
+            d * s,
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_flange_touches_past_the_clearance_toward_its_rail() {
+        let f = FlangeContact::new(0.007, 70f64.to_radians(), 0.45, 0.75).unwrap();
+        assert!(f.wheel(1.0, 0.007, 0.0).is_none());
+        assert!(f.wheel(-1.0, 0.008, 0.0).is_none());
+        let (c, delta) = f.wheel(1.0, 0.0075, 0.0).unwrap();
+        assert!((delta - 0.0005 * 70f64.to_radians().sin()).abs() < 1e-15);
+        assert_eq!(c.contact_angle_rad, 70f64.to_radians());
+        assert!((c.rolling_radius_m - 0.4665).abs() < 1e-12);
+        let (c, _) = f.wheel(-1.0, -0.0075, 0.002).unwrap();
+        // The yaw moves the flange contact along the rail by −σ·α·(e − r·tan γ).
+        assert!(c.longitudinal_position_m < 0.0);
+        assert!(FlangeContact::new(0.007, 1.6, 0.45, 0.75).is_err());
+        assert!(FlangeContact::new(-1.0, 1.2, 0.45, 0.75).is_err());
     }
 }

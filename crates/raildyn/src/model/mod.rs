@@ -32,7 +32,7 @@ pub use vehicle::{bogie_parameters, curve_case, vehicle_parameters, wheelset_ine
 
 use crate::config::{CoefficientsFrom, Config};
 use crate::contact::elastic::ElasticProfileContact;
-use crate::contact::flange::FlangeCriterion;
+use crate::contact::flange::{FlangeContact, FlangeCriterion};
 use crate::contact::{ContactError, ContactGeometry, TwoArcConstants};
 use crate::creep::{CreepCoefficients, CreepError};
 use crate::invalid::InvalidInput;
@@ -132,8 +132,26 @@ impl Model {
             creep: creep_model(c)?,
             effects: c.effects,
             flange: FlangeCriterion::with_clearance(c.contact.flangeway_clearance_m),
+            flange_contact: self.flange_contact()?,
             rail_centre_distance_m: 2.0 * c.wheelset.contact_half_distance_m,
         })
+    }
+
+    /// The flange the analytic models get (`contact::flange`); `None` for real profiles and
+    /// with `contact.flange = false`.
+    pub fn flange_contact(&self) -> Result<Option<FlangeContact>, ModelError> {
+        let c = &self.config;
+        if c.contact.model == crate::config::ContactModel::Profiles || !c.contact.flange {
+            return Ok(None);
+        }
+        FlangeContact::new(
+            c.contact.flangeway_clearance_m,
+            c.contact.flange_angle_rad,
+            c.wheelset.rolling_radius_m,
+            c.wheelset.contact_half_distance_m,
+        )
+        .map(Some)
+        .map_err(|e| ModelError::Contact(ContactError::InvalidParameter(e)))
     }
 
     /// The curve of `[track]` at the speed of `[operation]`.

@@ -51,6 +51,9 @@ pub struct CurvingPoint {
     pub y_star_leading_outward_m: f64,
     /// Trailing wheelset `y*12`, outward, m.
     pub y_star_trailing_outward_m: f64,
+    /// Leading wheelset `y11`, the displacement itself (not from the pure-rolling offset),
+    /// outward, m.
+    pub y_leading_outward_m: f64,
     /// Leading wheelset yaw `α11`, rad.
     pub yaw_leading_rad: f64,
     /// Trailing wheelset yaw `α12`, rad.
@@ -194,6 +197,8 @@ fn solved(x: f64, r: &CurvingResult, shape: Option<(TreadShape, f64)>) -> Curvin
         x,
         y_star_leading_outward_m: l.lateral_rel_pure_rolling_outward_m,
         y_star_trailing_outward_m: t.lateral_rel_pure_rolling_outward_m,
+        // y0 points outward.
+        y_leading_outward_m: l.lateral_m * r.pure_rolling_offset_m.signum(),
         yaw_leading_rad: l.yaw_rad,
         yaw_trailing_rad: t.yaw_rad,
         flange_contact: l.flange_contact || t.flange_contact,
@@ -209,6 +214,7 @@ fn failed(x: f64, error: String, shape: Option<(TreadShape, f64)>) -> CurvingPoi
         x,
         y_star_leading_outward_m: f64::NAN,
         y_star_trailing_outward_m: f64::NAN,
+        y_leading_outward_m: f64::NAN,
         yaw_leading_rad: f64::NAN,
         yaw_trailing_rad: f64::NAN,
         flange_contact: false,

@@ -80,28 +80,99 @@ fn along(cfg: &Config, beta: f64) -> Result<Vec<(f64, CurvingResult)>, StudyErro
     Ok(out)
 }
 
+/// One inclination's row and its series of the four figures (displacement, attack, Y/Q, ΣY).
+fn inclination(
+    results: &[(f64, CurvingResult)],
+    name: &'static str,
+) -> (ProfileCurvingRow, [Vec<Series>; 4]) {
+    let series = |label: &str, f: &dyn Fn(&CurvingResult) -> [f64; 2]| -> Vec<Series> {
+        ["leading", "trailing"]
+            .iter()
+            .enumerate()
+            .map(|(i, w)| Series {
+                label: format!("{w} {label} {name}"),
+                points: results.iter().map(|(r, res)| (*r, f(res)[i])).collect(),
+                dashed: i == 1,
+            })
+            .collect()
+    };
+    // Outward: −y in a left-hand curve.
+    let mut y = series("", &|r| r.wheelsets.each_ref().map(|w| -w.lateral_m * 1e3));
+    y.push(Series {
+        label: format!("leading in flange contact {name}"),
+        points: results
+            .iter()
+            .map(|(r, res)| {
+                let w = &res.wheelsets[0];
+                let v = if w.flange_contact {
+                    -w.lateral_m * 1e3
+                } else {
+                    f64::NAN
+                };
+                (*r, v)
+            })
+            .collect(),
+        dashed: false,
+    });
+    let attack = series("", &|r| {
+        r.wheelsets.each_ref().map(|w| w.angle_of_attack_rad * 1e3)
+    });
+    // The outer (right) wheels in a left-hand curve.
+    let yq = series("outer", &|r| {
+        r.wheelsets.each_ref().map(|w| w.wheels[1].y_over_q)
+    });
+    let sumy = series("", &|r| {
+        r.wheelsets.each_ref().map(|w| w.sum_y_outward_n * 1e-3)
+    });
+    let flange_below_m = results
+        .iter()
+        .filter(|(_, res)| res.wheelsets[0].flange_contact)
+        .map(|(r, _)| *r)
+        .fold(None, |m: Option<f64>, r| Some(m.map_or(r, |m| m.max(r))));
+    let max_by = |f: &dyn Fn(&CurvingResult) -> f64| {
+        results
+            .iter()
+            .map(|(r, res)| (f(res), *r))
+            .fold(
+                (f64::NEG_INFINITY, 0.0),
+                |m, v| if v.0 > m.0 { v } else { m },
+            )
+    };
+    let row = ProfileCurvingRow {
+        inclination: name,
+        flange_below_m,
+        max_y_over_q: max_by(&|r| r.wheelsets[0].wheels[1].y_over_q),
+        max_sum_y_n: max_by(&|r| r.wheelsets[0].sum_y_outward_n),
+    };
+    (row, [y, attack, yq, sumy])
+}
+
+/// The creep law of the section: the config's unless it is the linear one (module doc).
+fn section_law(cfg: &Config) -> Result<(Config, &'static str, Option<String>), StudyError> {
+    if cfg.creep.law != CreepLawName::Linear {
+        return Ok((cfg.clone(), cfg.creep.law.as_str(), None));
+    }
+    let c = cfg
+        .with(Param::CreepLaw, "polach")
+        .map_err(|e| bad(e.report(None)))?;
+    Ok((
+        c,
+        "polach",
+        Some(
+            "the configuration's linear law does not saturate, and in flange contact it asks several times μN of the wheels: Polach's law with the configuration's friction instead".to_string(),
+        ),
+    ))
+}
+
 /// The section on `cfg` (its speed, cant, gauge, back-to-back, vehicle); the config's creep law
 /// unless it is the linear one, which does not saturate (Polach's law then, with the config's
 /// friction).
 pub fn profile_curving(cfg: &Config) -> Result<ProfileCurving, StudyError> {
-    let (cfg, law, law_note) = if cfg.creep.law == CreepLawName::Linear {
-        let c = cfg
-            .with(Param::CreepLaw, "polach")
-            .map_err(|e| bad(e.report(None)))?;
-        (
-            c,
-            "polach",
-            Some(
-                "the configuration's linear law does not saturate, and in flange contact it asks several times μN of the wheels: Polach's law with the configuration's friction instead".to_string(),
-            ),
-        )
-    } else {
-        (cfg.clone(), cfg.creep.law.as_str(), None)
-    };
+    let (cfg, law, law_note) = section_law(cfg)?;
     let mu = cfg.creep.friction_coefficient;
     let t = FLANK_RAD.tan();
     let nadal_limit = (t - mu) / (1.0 + mu * t);
-    let mut figures: Vec<[Vec<Series>; 4]> = Vec::new();
+    let mut sets: [Vec<Series>; 4] = Default::default();
     let mut rows = Vec::new();
     let mut prudhomme = 0.0;
     for (name, beta) in [
@@ -110,78 +181,17 @@ pub fn profile_curving(cfg: &Config) -> Result<ProfileCurving, StudyError> {
     ] {
         let results = along(&cfg, beta)?;
         prudhomme = results[0].1.wheelsets[0].prudhomme_limit_n;
-        let series = |label: &str, f: &dyn Fn(&CurvingResult) -> [f64; 2]| -> Vec<Series> {
-            ["leading", "trailing"]
-                .iter()
-                .enumerate()
-                .map(|(i, w)| Series {
-                    label: format!("{w} {label} {name}"),
-                    points: results.iter().map(|(r, res)| (*r, f(res)[i])).collect(),
-                    dashed: i == 1,
-                })
-                .collect()
-        };
-        // Outward: −y in a left-hand curve.
-        let mut y = series("", &|r| r.wheelsets.each_ref().map(|w| -w.lateral_m * 1e3));
-        y.push(Series {
-            label: format!("leading in flange contact {name}"),
-            points: results
-                .iter()
-                .map(|(r, res)| {
-                    let w = &res.wheelsets[0];
-                    (
-                        *r,
-                        if w.flange_contact {
-                            -w.lateral_m * 1e3
-                        } else {
-                            f64::NAN
-                        },
-                    )
-                })
-                .collect(),
-            dashed: false,
-        });
-        let attack = series("", &|r| {
-            r.wheelsets.each_ref().map(|w| w.angle_of_attack_rad * 1e3)
-        });
-        // The outer (right) wheels in a left-hand curve.
-        let yq = series("outer", &|r| {
-            r.wheelsets.each_ref().map(|w| w.wheels[1].y_over_q)
-        });
-        let sumy = series("", &|r| {
-            r.wheelsets.each_ref().map(|w| w.sum_y_outward_n * 1e-3)
-        });
-        let flange_below_m = results
-            .iter()
-            .filter(|(_, res)| res.wheelsets[0].flange_contact)
-            .map(|(r, _)| *r)
-            .fold(None, |m: Option<f64>, r| Some(m.map_or(r, |m| m.max(r))));
-        let max_by =
-            |f: &dyn Fn(&CurvingResult) -> f64| {
-                results.iter().map(|(r, res)| (f(res), *r)).fold(
-                    (f64::NEG_INFINITY, 0.0),
-                    |m, v| if v.0 > m.0 { v } else { m },
-                )
-            };
-        rows.push(ProfileCurvingRow {
-            inclination: name,
-            flange_below_m,
-            max_y_over_q: max_by(&|r| r.wheelsets[0].wheels[1].y_over_q),
-            max_sum_y_n: max_by(&|r| r.wheelsets[0].sum_y_outward_n),
-        });
-        figures.push([y, attack, yq, sumy]);
+        let (row, series) = inclination(&results, name);
+        rows.push(row);
+        for (k, s) in series.into_iter().enumerate() {
+            sets[k].extend(s);
+        }
     }
     let line = |label: &str, v: f64| Series {
         label: label.into(),
         points: radii().iter().map(|&r| (r, v)).collect(),
         dashed: true,
     };
-    let mut sets: [Vec<Series>; 4] = Default::default();
-    for f in figures {
-        for (k, s) in f.into_iter().enumerate() {
-            sets[k].extend(s);
-        }
-    }
     let [y, attack, mut yq, mut sumy] = sets;
     yq.push(line("Nadal limit, 70° flank", nadal_limit));
     sumy.push(line("Prud'homme limit 10 kN + P/3", prudhomme * 1e-3));

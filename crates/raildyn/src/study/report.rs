@@ -325,6 +325,15 @@ fn curving_figures(figs: &[CurvingFigure]) -> Vec<Figure> {
             "equivalent_conicity,y_star_outward_mm",
         ),
         figure(
+            "fig7y",
+            "Figure 7 as displacements: y11 versus γe (Rc = 500 m), held at the flange".into(),
+            "γe [-]",
+            "y11 outward [mm]",
+            false,
+            curving_series(f7, &[("y11", |p| p.y_leading_outward_m)], 1e3),
+            "equivalent_conicity,y_outward_mm",
+        ),
+        figure(
             "fig8",
             "Figure 8: α11 versus Kx (Rc = 500 m)".into(),
             "Kx [N/m]",
@@ -470,10 +479,16 @@ mod tests {
             fig11.title,
             "Figure 11: free wheelset Vc versus β (W = 10 000 kg)"
         );
-        // Figures 5–11, the root locus, the profiles' contact angle, curving on profiles (4).
-        assert_eq!(s.figures.len(), 13);
+        // Figures 5–11 (7 also as displacements), the root locus, the profiles' contact angle,
+        // curving on profiles (4).
+        assert_eq!(s.figures.len(), 14);
         assert_eq!(s.profile_curving.law, "polach");
-        assert!(s.profile_curving.rows.iter().all(|r| r.flange_below_m.is_some()));
+        assert!(
+            s.profile_curving
+                .rows
+                .iter()
+                .all(|r| r.flange_below_m.is_some())
+        );
         assert_eq!(s.verdicts.len(), 8);
         assert_eq!(s.table1.len(), 5);
         assert_eq!(s.config.wheelset.load_kg, 10_000.0);

@@ -21,49 +21,93 @@ fn holds(ok: bool) -> &'static str {
     if ok { "holds" } else { "contradicted" }
 }
 
+/// The points clear of the flange (neither wheelset beyond the clearance).
+fn clear(pts: &[CurvingPoint]) -> Vec<&CurvingPoint> {
+    pts.iter().filter(|p| !p.flange_contact).collect()
+}
+
+/// "holds" where the claim holds on every point, "holds clear of the flange" where it holds on
+/// the points clear of it only (the flange, which the paper's treads have not, decides the
+/// others), else "contradicted".
+fn holds_clear(all: bool, clear: bool) -> &'static str {
+    match (all, clear) {
+        (true, _) => "holds",
+        (false, true) => "holds clear of the flange",
+        (false, false) => "contradicted",
+    }
+}
+
+/// Where the flange touches along a series, in words (empty: nowhere).
+fn on_flange(pts: &[CurvingPoint], name: &str) -> String {
+    let xs: Vec<String> = pts
+        .iter()
+        .filter(|p| p.flange_contact)
+        .map(|p| format!("{}", p.x))
+        .collect();
+    if xs.is_empty() {
+        String::new()
+    } else {
+        format!(
+            "; in flange contact at {name} = {} (the flange, at the clearance, holds the wheelset there: docs/model.md §12.8)",
+            xs.join(", ")
+        )
+    }
+}
+
 /// Figures 5–7: the leading wheelset's displacement against Rc, Kx and γe at β = 0.
 fn displacement(f5: &CurvingFigure, f6: &CurvingFigure, f7: &CurvingFigure) -> Vec<Verdict> {
     let b0 = &f5.series[0].points;
-    let outward = b0
-        .iter()
-        .all(|p| p.y_star_leading_outward_m > 0.0 && p.y_star_trailing_outward_m < 0.0);
-    let kx = y11(&f6.series[0].points);
-    let g = y11(&f7.series[0].points);
+    let outward =
+        |p: &&CurvingPoint| p.y_star_leading_outward_m > 0.0 && p.y_star_trailing_outward_m < 0.0;
+    let y = |pts: &[&CurvingPoint]| -> Vec<f64> {
+        pts.iter().map(|p| p.y_star_leading_outward_m).collect()
+    };
+    let all5: Vec<&CurvingPoint> = b0.iter().collect();
+    let (f6p, f7p) = (&f6.series[0].points, &f7.series[0].points);
+    let kx = y11(f6p);
+    let g = y11(f7p);
+    let small_gamma_flange = f7p.first().is_some_and(|p| p.flange_contact);
     vec![
         Verdict {
             figure: "5",
             claim: "the leading wheelset moves outward (y*11 > 0), the trailing one stays near the centre (y*12 < 0)",
-            verdict: holds(outward),
+            verdict: holds_clear(all5.iter().all(outward), clear(b0).iter().all(outward)),
             detail: format!(
-                "β = 0, Rc 200–3000 m: y*11 from {} to {}",
+                "β = 0, Rc 200–3000 m: y*11 from {} to {}{}",
                 mm(b0[0].y_star_leading_outward_m),
-                mm(b0[b0.len() - 1].y_star_leading_outward_m)
+                mm(b0[b0.len() - 1].y_star_leading_outward_m),
+                on_flange(b0, "Rc [m]")
             ),
         },
         Verdict {
             figure: "5",
             claim: "y* decreases as the curve radius grows",
-            verdict: holds(monotone(&y11(b0), false)),
-            detail: "β = 0".into(),
+            verdict: holds_clear(monotone(&y(&all5), false), monotone(&y(&clear(b0)), false)),
+            detail: format!("β = 0{}", on_flange(b0, "Rc [m]")),
         },
         Verdict {
             figure: "6",
             claim: "y*11 increases with Kx at Rc = 500 m",
-            verdict: holds(monotone(&kx, true)),
+            verdict: holds_clear(monotone(&kx, true), monotone(&y(&clear(f6p)), true)),
             detail: format!(
-                "β = 0: {} at Kx = 1e5 to {} at 1e8 N/m",
+                "β = 0: {} at Kx = 1e5 to {} at 1e8 N/m{}",
                 mm(kx[0]),
-                mm(kx[kx.len() - 1])
+                mm(kx[kx.len() - 1]),
+                on_flange(f6p, "Kx [N/m]")
             ),
         },
         Verdict {
             figure: "7",
             claim: "y*11 decreases as γe increases at Rc = 500 m (flange contact at small γe)",
-            verdict: holds(monotone(&g, false)),
+            verdict: holds_clear(
+                monotone(&g, false) && small_gamma_flange,
+                monotone(&y(&clear(f7p)), false) && small_gamma_flange,
+            ),
             detail: format!(
-                "β = 0: {} at γe = 0.025 to {} at 0.4",
+                "β = 0: {} at γe = 0.025 to {} at 0.4{}",
                 mm(g[0]),
-                mm(g[g.len() - 1])
+                mm(g[g.len() - 1]),
+                on_flange(f7p, "γe")
             ),
         },
     ]

@@ -3,7 +3,7 @@
 
 use super::{CreepModel, Effects};
 use crate::contact::elastic::ElasticProfileContact;
-use crate::contact::flange::FlangeCriterion;
+use crate::contact::flange::{FlangeContact, FlangeCriterion};
 use crate::contact::{ContactError, ContactGeometry};
 use std::sync::Arc;
 
@@ -52,6 +52,9 @@ pub struct BogieModel {
     pub effects: Effects,
     /// When a wheelset is in flange contact.
     pub flange: FlangeCriterion,
+    /// The analytic models' flange (two arcs, cone); `None` for real profiles, which have
+    /// theirs.
+    pub flange_contact: Option<FlangeContact>,
     /// `s`, distance between the rail centres for cant, m (`2·e0`).
     pub rail_centre_distance_m: f64,
 }

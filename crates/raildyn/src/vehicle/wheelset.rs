@@ -17,10 +17,12 @@
 
 use super::Effects;
 use crate::contact::elastic::MAX_PATCHES;
+use crate::contact::flange::FlangeContact;
 use crate::contact::{ContactCurvatures, WheelContact, WheelsetContact};
 use crate::creep::kalker::shear_modulus;
 use crate::creep::{
-    CreepCoefficients, CreepError, CreepForces, CreepInput, CreepLaw, hertz, kalker_coefficients,
+    CreepCoefficients, CreepError, CreepForces, CreepInput, CreepLaw, hertz, hertz_at_approach,
+    kalker_coefficients,
 };
 use serde::Serialize;
 
@@ -455,6 +457,40 @@ pub(super) fn point_forces(
     })
 }
 
+/// The analytic flange's contact: its normal force alone, along the flank's true normal
+/// (whatever `effects.gravitational_stiffness` says of the tread's: the flange's lateral push is
+/// what it is for). Frictionless: docs/model.md §12.8.
+fn flange_point(k: &Kinematics, sigma: f64, w: &WheelContact, normal: f64) -> WheelResult {
+    let (sd, cd) = w.contact_angle_rad.sin_cos();
+    let n = [0.0, -sigma * sd, cd];
+    let e = sigma * w.lateral_position_m;
+    let d = [
+        w.longitudinal_position_m,
+        e * k.cp + w.rolling_radius_m * k.sp,
+        e * k.sp - w.rolling_radius_m * k.cp,
+    ];
+    let f = n.map(|c| normal * c);
+    WheelResult {
+        creepage: [0.0; 3],
+        creep_forces: CreepForces {
+            fx_n: 0.0,
+            fy_n: 0.0,
+            mz_n_m: 0.0,
+        },
+        normal_force_n: normal,
+        force_n: f,
+        moment_n_m: cross(d, f),
+        coefficients: CreepCoefficients {
+            f11_n: 0.0,
+            f22_n: 0.0,
+            f23_n_m: 0.0,
+            f33_n_m2: 0.0,
+        },
+        semi_axes_m: None,
+        contact: *w,
+    }
+}
+
 /// The resultants of both wheels' contact points.
 pub(super) fn resultants(wheels: [WheelForces; 2], k: &Kinematics) -> WheelsetForces {
     let mut force = [0.0; 3];
@@ -474,8 +510,10 @@ pub(super) fn resultants(wheels: [WheelForces; 2], k: &Kinematics) -> WheelsetFo
 }
 
 /// Creepages and forces of both wheels for the rigid geometry `contact` at `state` (one contact
-/// point per wheel, its normal load given); `caches` keep each wheel's ellipse and coefficients
-/// between calls (pass `&mut [None, None]` for none).
+/// point per wheel, its normal load given), with the analytic models' `flange` where it touches
+/// (its normal load Hertz's for its approach, `contact::flange`); `caches` keep each wheel's
+/// ellipse and coefficients between calls (pass `&mut [None, None]` for none).
+#[allow(clippy::too_many_arguments)]
 pub fn wheelset_forces(
     contact: &WheelsetContact,
     state: &WheelsetState,
@@ -483,6 +521,7 @@ pub fn wheelset_forces(
     rolling_radius_m: f64,
     creep: &CreepModel,
     effects: Effects,
+    flange: Option<&FlangeContact>,
     caches: &mut [Option<ContactCache>; 2],
 ) -> Result<WheelsetForces, WheelsetError> {
     let k = Kinematics::new(
@@ -499,7 +538,11 @@ pub fn wheelset_forces(
         } else {
             (-1.0, &contact.right, "right")
         };
-        point_forces(
+        let creep_error = |source| WheelsetError::Creep {
+            wheel: name,
+            source,
+        };
+        let tread = point_forces(
             &k,
             sigma,
             w,
@@ -508,11 +551,20 @@ pub fn wheelset_forces(
             effects,
             &mut caches[j],
         )
-        .map(WheelForces::one)
-        .map_err(|source| WheelsetError::Creep {
-            wheel: name,
-            source,
-        })
+        .map_err(creep_error)?;
+        let mut out = WheelForces::one(tread);
+        if let Some((c, approach)) = flange.and_then(|f| f.wheel(sigma, state.y_m, state.yaw_rad)) {
+            let (e, nu) = creep.material();
+            let normal = c
+                .curvatures
+                .map_or(Ok(0.0), |kk| {
+                    hertz_at_approach(kk.a_per_m(), kk.b_per_m(), approach, e, nu)
+                        .map(|h| h.normal_load_n())
+                })
+                .map_err(|e| creep_error(WheelsetCreepError::Creep(e)))?;
+            out.push(flange_point(&k, sigma, &c, normal));
+        }
+        Ok(out)
     };
     let wheels = [wheel(0)?, wheel(1)?];
     Ok(resultants(wheels, &k))

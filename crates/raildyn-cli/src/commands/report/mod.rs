@@ -182,7 +182,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         study.figures.len()
     );
     for v in &study.verdicts {
-        let _ = writeln!(out, "  Fig. {:<7} {:<20} {}", v.figure, v.verdict, v.claim);
+        let _ = writeln!(out, "  Fig. {:<7} {:<26} {}", v.figure, v.verdict, v.claim);
     }
     let _ = writeln!(
         out,

@@ -287,6 +287,7 @@ impl Equations<'_> {
             self.model.bogie.rolling_radius_m,
             &self.model.creep,
             self.model.effects,
+            self.model.flange_contact.as_ref(),
             caches,
         )
         .map_err(|source| CurvingError::Contact {
