@@ -66,6 +66,15 @@ impl<'a> Interval<'a> {
         let a = 6.0 * d + 3.0 * (self.m0 + self.m1);
         let b = -6.0 * d - 4.0 * self.m0 - 2.0 * self.m1;
         let c = self.m0;
+        // Most intervals have none: the slopes at both ends of one sign and the quadratic's
+        // vertex outside (0, 1) or on the same side of zero.
+        let (d0, d1) = (self.m0, self.m1);
+        if d0 * d1 > 0.0 {
+            let tv = -b / (2.0 * a);
+            if !(tv > 0.0 && tv < 1.0) || (c - b * b / (4.0 * a)) * d0 > 0.0 {
+                return ([(0.0, false); 2], 0);
+            }
+        }
         let mut roots = [f64::NAN; 2];
         let scale = b.abs().max(c.abs());
         if a.abs() <= 1e-12 * scale {

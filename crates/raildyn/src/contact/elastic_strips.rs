@@ -478,6 +478,15 @@ impl WheelStrips {
                 // A peak of the cubic between two dry points is a patch only where the gap
                 // itself is open there: next to a steep flank the cubic's slopes can raise a
                 // hump the profiles do not have.
+                // The cubic stays below max(h0, h1) + (4/27)·(slope terms) (the Hermite basis
+                // functions of the slopes peak at ±4/27): most dry intervals need no more.
+                (false, false)
+                    if p0.h.max(p1.h)
+                        + (4.0 / 27.0) * (p0.dh.max(0.0) - p1.dh.min(0.0)) * STRIP_M
+                        <= 0.0 =>
+                {
+                    continue;
+                }
                 (false, false) => match iv.bump() {
                     Some(t)
                         if self
