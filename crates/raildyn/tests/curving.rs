@@ -520,3 +520,38 @@ fn curving_on_profiles_stops_at_a_contact_jump() {
         assert!((a.yaw_rad + b.yaw_rad).abs() < 1e-8);
     }
 }
+
+#[test]
+fn a_laterally_rigid_primary_converges_at_every_radius() {
+    // Issue 14, item 5: a primary of 1e12 N/m laterally with Kx = 5e6 and 5e7 N/m (kψ ≈ 1e7,
+    // 1e8 N·m/rad), given coefficients 10 MN, cone γe = 0.15, balanced cant: the spring's force
+    // is the difference of terms of 1e9 N, whose round-off (1e-11 of the axle load) kept 5 and
+    // 48 of 1,000 radii 200–3,000 m from the 1e-11 tolerance ("the line search stalled"). The
+    // convergence test now takes each row's round-off floor into account; all of them converge.
+    for kx in ["5e6", "5e7"] {
+        let c = config(&[
+            "primary.lateral_stiffness_n_m=1e12",
+            &format!("primary.longitudinal_stiffness_n_m={kx}"),
+            "contact.model=conical",
+            "contact.equivalent_conicity=0.15",
+            "creep.coefficients=given",
+            "creep.f11_n=1e7",
+            "creep.f22_n=1e7",
+            "creep.f23_n_m=0",
+            "creep.f33_n_m2=0",
+        ]);
+        let m = common::bogie(&c);
+        let base = raildyn::model::curve_case(&c);
+        for i in 0..1000 {
+            let mut case = CurveCase {
+                radius_m: 200.0 + 2.8 * i as f64,
+                ..base
+            };
+            case.cant_m = case.balanced_cant_m(m.rail_centre_distance_m);
+            let r = raildyn::analysis::curving::solve(&m, &case, None)
+                .unwrap_or_else(|e| panic!("Kx {kx}, Rc {}: {e}", case.radius_m));
+            // The wheelsets sit on their seats: the rigid spring lets them move by nanometres.
+            assert!(r.wheelsets[0].primary_lateral_force_n.is_finite());
+        }
+    }
+}

@@ -31,6 +31,14 @@ pub trait NewtonSystem<const N: usize> {
     fn reportable(&self, _error: &Self::Error) -> bool {
         true
     }
+
+    /// The round-off floor of each residual component at an evaluation: below it the
+    /// components are noise, and the solution is taken as converged when every component lies
+    /// within the larger of the tolerance and its floor (a stiff spring's force cancels to a
+    /// small residual with the round-off of its large terms). Default: none.
+    fn floor(&self, _at: &Self::Eval) -> [f64; N] {
+        [0.0; N]
+    }
 }
 
 /// Options of [`solve`].
@@ -145,7 +153,13 @@ pub fn solve<const N: usize, S: NewtonSystem<N>>(
         residual_history: vec![res],
     };
     let mut kept: Option<[[f64; N]; N]> = None;
-    while res.is_nan() || res > options.tolerance {
+    let converged = |r: &[f64; N], eval: &S::Eval| {
+        let floor = system.floor(eval);
+        r.iter()
+            .zip(&floor)
+            .all(|(x, f)| x.abs() <= options.tolerance.max(*f))
+    };
+    while !converged(&r, &eval) {
         if stats.iterations == options.max_iterations {
             return Err(NewtonFailure::MaxIterations { u, stats });
         }
@@ -176,7 +190,7 @@ pub fn solve<const N: usize, S: NewtonSystem<N>>(
             match system.residual(&trial) {
                 Ok((tr, te)) => {
                     let tres = norm(&tr);
-                    if tres < res || tres <= options.tolerance {
+                    if tres < res || converged(&tr, &te) {
                         (u, r, eval, res) = (trial, tr, te, tres);
                         stats.residual_history.push(res);
                         break true;

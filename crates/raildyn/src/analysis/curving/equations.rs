@@ -126,7 +126,15 @@ pub(super) struct WheelsetEval {
     pub primary_lateral_n: f64,
     /// Yaw moment of the primary suspension on the wheelset, N·m.
     pub primary_yaw_n_m: f64,
+    /// The round-off floor of each scaled residual (lateral, yaw, spin, vertical, roll).
+    pub floor: [f64; index::PER_WHEELSET],
+    /// The largest term of the primary spring's lateral force and yaw moment, N, N·m (for the
+    /// bogie rows' floors).
+    pub primary_terms: [f64; 2],
 }
+
+/// Round-off of a sum relative to its largest term: 64 ulps.
+const ROUND_OFF: f64 = 64.0 * f64::EPSILON;
 
 /// The equilibrium of one curve: a [`NewtonSystem`] over the twelve unknowns.
 pub(super) struct Equations<'a> {
@@ -193,6 +201,38 @@ impl Equations<'_> {
             (forces.force_n[2] - p.axle_load_n) / sc.force,
             forces.moment_n_m[0] / sc.moment,
         ];
+        // The round-off of each row: its largest term (a stiff spring's force on the
+        // difference of displacements it is computed from, the contact forces) by ROUND_OFF.
+        let primary_terms = [
+            p.primary_lateral_n_m
+                * [y, 0.5 * x * x * kc, bogie[0], bogie[1] * x]
+                    .iter()
+                    .fold(0.0f64, |m, v| m.max(v.abs())),
+            p.primary_yaw_n_m_rad
+                * [yaw, x * kc, bogie[1]]
+                    .iter()
+                    .fold(0.0f64, |m, v| m.max(v.abs())),
+        ];
+        let contact = forces
+            .wheels
+            .iter()
+            .flat_map(|w| w.iter())
+            .fold(0.0f64, |m, r| {
+                m.max(r.normal_force_n.abs())
+                    .max(r.creep_forces.tangential_n())
+            });
+        let r0 = p.rolling_radius_m.max(self.model.rail_centre_distance_m);
+        let floor = [
+            ROUND_OFF
+                * contact
+                    .max(primary_terms[0])
+                    .max(self.wheelset_centrifugal_n.abs())
+                / sc.force,
+            ROUND_OFF * (contact * r0).max(primary_terms[1]) / sc.moment,
+            ROUND_OFF * contact * r0 / sc.moment,
+            ROUND_OFF * contact.max(p.axle_load_n) / sc.force,
+            ROUND_OFF * contact * r0 / sc.moment,
+        ];
         Ok(WheelsetEval {
             residual,
             caches,
@@ -200,6 +240,8 @@ impl Equations<'_> {
             patches,
             primary_lateral_n,
             primary_yaw_n_m,
+            floor,
+            primary_terms,
         })
     }
 
@@ -404,5 +446,30 @@ impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
     /// A trial step off the geometry's domain is what the line search reports when it stalls.
     fn reportable(&self, error: &CurvingError) -> bool {
         matches!(error, CurvingError::Geometry { .. })
+    }
+
+    /// Each row's round-off: the wheelsets' from their terms, the bogie's from the primary
+    /// springs' (and the secondary yaw spring's) largest terms.
+    fn floor(&self, at: &[WheelsetEval; 2]) -> [f64; N_UNKNOWNS] {
+        use index::*;
+        let p = &self.model.bogie;
+        let sc = &self.scales;
+        let mut f = [0.0; N_UNKNOWNS];
+        let lat = at[0].primary_terms[0]
+            .max(at[1].primary_terms[0])
+            .max(self.bogie_centrifugal_n.abs());
+        let yaw = (lat * p.half_wheelbase_m)
+            .max(at[0].primary_terms[1])
+            .max(at[1].primary_terms[1])
+            .max(
+                p.secondary_yaw_n_m_rad
+                    * p.half_bogie_distance_m
+                    * self.motion.curvature_per_m.abs(),
+            );
+        f[BOGIE_LATERAL] = ROUND_OFF * lat / sc.force;
+        f[BOGIE_YAW] = ROUND_OFF * yaw / sc.moment;
+        f[wheelset(0)..wheelset(1)].copy_from_slice(&at[0].floor);
+        f[wheelset(1)..N_UNKNOWNS].copy_from_slice(&at[1].floor);
+        f
     }
 }
