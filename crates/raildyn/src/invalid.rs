@@ -27,8 +27,38 @@ impl InvalidInput {
     ) -> Self {
         Self {
             name: name.into(),
-            value: value.to_string(),
+            value: compact(value.to_string()),
             rule: rule.into(),
         }
+    }
+}
+
+/// `v` as a message writes it: far from 1 in exponent form (`1e300`, not three hundred digits),
+/// else as Rust's `Display` does.
+pub fn number(v: f64) -> String {
+    compact(v.to_string())
+}
+
+/// A number far from 1 in exponent form (`1e300`, not three hundred digits); anything else as
+/// written.
+fn compact(text: String) -> String {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v != 0.0 && !(1e-9..1e9).contains(&v.abs()) => format!("{v:e}"),
+        _ => text,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn huge_and_tiny_numbers_are_written_with_an_exponent() {
+        assert_eq!(InvalidInput::new("x", 1e300, "r").value, "1e300");
+        assert_eq!(InvalidInput::new("x", -2.5e-12, "r").value, "-2.5e-12");
+        assert_eq!(InvalidInput::new("x", 0.25, "r").value, "0.25");
+        assert_eq!(InvalidInput::new("x", 17000.0, "r").value, "17000");
+        assert_eq!(InvalidInput::new("x", "abc", "r").value, "abc");
+        assert_eq!(InvalidInput::new("x", f64::NAN, "r").value, "NaN");
     }
 }

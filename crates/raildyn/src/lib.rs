@@ -33,4 +33,5 @@ pub mod model;
 pub mod numerics;
 pub mod profile;
 pub mod study;
+pub mod text_file;
 pub mod vehicle;

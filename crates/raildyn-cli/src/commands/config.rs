@@ -1,4 +1,4 @@
-//! `raildyn config show | check FILE`.
+//! `raildyn config show | check FILE | keys`.
 
 use super::{load_config, read_text};
 use crate::UsageError;
@@ -15,6 +15,9 @@ pub enum Command {
         /// The TOML file to check.
         file: PathBuf,
     },
+    /// Every key with its current value (defaults, then --config, then --set) and the range or
+    /// rule that validation applies to it.
+    Keys,
 }
 
 /// Runs the command.
@@ -32,6 +35,31 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], cmd: &Command) -> anyhow::
                 .map_err(|e| UsageError(e.report(Some(&name))))?;
             println!("{name}: ok");
         }
+        Command::Keys => {
+            let c = load_config(config, sets)?;
+            print!("{}", keys_table(&c));
+        }
     }
     Ok(())
+}
+
+/// One line per key: the key, its value in `c`, its range or rule.
+fn keys_table(c: &raildyn::config::Config) -> String {
+    use raildyn::config::{Param, ranges};
+    let rows: Vec<(String, String, String)> = Param::ALL
+        .iter()
+        .map(|&p| {
+            let value = p
+                .get(c)
+                .map_or_else(|| "(unset)".to_string(), |v| v.to_string());
+            (p.key().to_string(), value, ranges::rule(p))
+        })
+        .collect();
+    let wk = rows.iter().map(|r| r.0.chars().count()).max().unwrap_or(0);
+    let wv = rows.iter().map(|r| r.1.chars().count()).max().unwrap_or(0);
+    let mut out = format!("{:wk$}  {:wv$}  range or rule\n", "key", "value");
+    for (k, v, r) in rows {
+        out.push_str(&format!("{k:wk$}  {v:wv$}  {r}\n"));
+    }
+    out
 }

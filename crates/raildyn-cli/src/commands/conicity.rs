@@ -93,9 +93,19 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     })?;
     let amps: Vec<f64> = amps
         .iter()
-        .filter_map(|v| v.parse::<f64>().ok())
-        .map(|v| v * 1e-3)
-        .collect();
+        .map(|v| {
+            v.parse::<f64>()
+                .ok()
+                .filter(|a| a.is_finite())
+                .map(|a| a * 1e-3)
+                .ok_or_else(|| {
+                    UsageError(format!(
+                        "--amplitudes-mm {}: {v:?} is not a number of millimetres",
+                        args.amplitudes_mm
+                    ))
+                })
+        })
+        .collect::<Result<_, _>>()?;
     if amps.iter().any(|a| *a <= 0.0) {
         return Err(UsageError(format!(
             "--amplitudes-mm {}: amplitudes must be positive",

@@ -239,8 +239,12 @@ fn contact_inputs(cfg: &Config, args: &Args) -> anyhow::Result<(f64, f64, f64)> 
 /// Runs the command.
 pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Result<()> {
     let cfg = with_law_options(load_config(config, sets)?, args)?;
-    if !args.speed_m_s.is_finite() {
-        return Err(UsageError(format!("--speed-m-s {}: must be finite", args.speed_m_s)).into());
+    if !(args.speed_m_s.is_finite() && args.speed_m_s > 0.0) {
+        return Err(UsageError(format!(
+            "--speed-m-s {}: must be a positive speed in m/s",
+            args.speed_m_s
+        ))
+        .into());
     }
     let law = model::creep_law(&cfg).map_err(|e| {
         UsageError(match e {
@@ -265,7 +269,22 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         coefficients: cm.coefficients,
         speed_m_s: args.speed_m_s,
     };
-    input(base).check().map_err(usage)?;
+    let checked = |c: [f64; 3], what: &str| {
+        input(c).check().map_err(|e| match e {
+            CreepError::Invalid(i) => {
+                UsageError(format!("{what}: {} = {}: {}", i.name, i.value, i.rule))
+            }
+            other => UsageError(format!("{what}: {other}")),
+        })
+    };
+    checked(base, &format!("--creepage {}", args.creepage))?;
+    if let Some((k, values)) = &sweep {
+        for &v in values {
+            let mut c = base;
+            c[*k] = v;
+            checked(c, "--sweep")?;
+        }
+    }
     let (forces, curve) = match &sweep {
         None => (Some(law.forces(&input(base))), None),
         Some((k, values)) => {

@@ -100,7 +100,7 @@ fn table(r: &CurvingResult, radius: f64, speed: f64) -> String {
     let mut s = format!(
         "steady curving: Rc = {radius} m ({}), V = {speed} m/s, cant {:.1} mm, a_q = {:.3} m/s² outward\n\
          pure-rolling offset y0 = {:.3} mm (γe = {:.4}); converged in {} iterations (residual {:.1e})\n\
-         bogie: lateral {:.3} mm, yaw {:.4} mrad; car body {:.2} mm relative to the bogie\n\n",
+         bogie: lateral {:.3} mm, yaw {:.4} mrad; car body {}\n\n",
         if radius > 0.0 {
             "left-hand"
         } else {
@@ -114,7 +114,10 @@ fn table(r: &CurvingResult, radius: f64, speed: f64) -> String {
         r.residual,
         r.bogie.lateral_m * 1e3,
         r.bogie.yaw_rad * 1e3,
-        r.car_body_lateral_rel_bogie_m * 1e3,
+        r.car_body_lateral_rel_bogie_m.map_or(
+            "laterally free of the bogie (secondary.lateral_stiffness_n_m = 0)".to_string(),
+            |v| format!("{:.2} mm relative to the bogie", v * 1e3)
+        ),
     );
     let mut t = Table::new(&[
         "wheelset",

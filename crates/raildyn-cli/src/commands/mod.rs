@@ -30,6 +30,5 @@ pub fn load_config(file: &Option<PathBuf>, sets: &[String]) -> anyhow::Result<Co
 
 /// Reads a text file; a missing or unreadable file is a usage error.
 pub fn read_text(path: &Path) -> anyhow::Result<String> {
-    std::fs::read_to_string(path)
-        .map_err(|e| UsageError(format!("{}: cannot read: {e}", path.display())).into())
+    raildyn::text_file::read(path).map_err(|e| UsageError(e).into())
 }

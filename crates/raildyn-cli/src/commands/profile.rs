@@ -72,7 +72,8 @@ fn load(args: &ShowArgs) -> anyhow::Result<Profile> {
                 .to_lowercase();
             let scale = if args.units == "m" { 1.0 } else { 1e-3 };
             // In raildyn's frames, as the contact model takes them.
-            raildyn::profile::source::parse(&text, &ext, scale).map_err(|e| bad(&e).into())
+            raildyn::profile::source::parse(&text, &ext, scale)
+                .map_err(|e| UsageError(raildyn::text_file::located(&path, &e)).into())
         }
     }
 }

@@ -85,9 +85,13 @@ fn stability_json_has_the_documented_shape() {
             .iter()
             .any(|c| c["dof"] == "bogie yaw")
     );
-    // A wheelset without load, Hertz coefficients: no contact ellipse → a clear error.
+    // A wheelset without load, Hertz coefficients: no contact ellipse → a clear error naming
+    // the key.
     let e = usage_error(&["--set", "wheelset.load_kg=0", "stability"]);
-    assert!(e.contains("normal_load_n = 0"), "{e}");
+    assert!(
+        e.contains("wheelset.load_kg = 0: an unloaded wheelset has no Hertz contact"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -39,4 +39,5 @@ fn temp_dir(name: &str) -> PathBuf {
 mod analyses;
 mod basics;
 mod profiles;
+mod robustness;
 mod sweep_report;

@@ -16,10 +16,7 @@ fn profile_show_builtin_files_and_errors() {
     let f = dir.join("p.txt");
     std::fs::write(&f, "y z\n0 0\n1 1\n2 nan\n3 1\n").unwrap();
     let e = usage_error(&["profile", "show", f.to_str().unwrap()]);
-    assert!(
-        e.ends_with("p.txt: line 4: a coordinate is not finite"),
-        "{e}"
-    );
+    assert!(e.ends_with("p.txt:4: a coordinate is not finite"), "{e}");
     let s = dir.join("rail.svg");
     assert!(
         raildyn(&[

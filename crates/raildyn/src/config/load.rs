@@ -9,7 +9,7 @@
 
 use super::Config;
 use super::error::{ConfigError, Location};
-use super::param::{Assignment, Unit};
+use super::param::{Assignment, Param, Unit};
 use std::collections::HashMap;
 use toml::{Table, Value};
 
@@ -177,7 +177,15 @@ fn convert_mm_table(tree: &mut Table, origins: &mut Origins) -> Result<(), Confi
         let Value::Table(t) = v else { continue };
         let mm_keys: Vec<String> = t
             .keys()
-            .filter(|k| k.ends_with("_mm") && !k.ends_with("_n_mm"))
+            .filter(|k| {
+                k.ends_with("_mm")
+                    && !k.ends_with("_n_mm")
+                    // A length key only: anything else stays as written, for the unknown-key
+                    // error to name it so.
+                    && format!("{section}.{}_m", &k[..k.len() - 3])
+                        .parse::<Param>()
+                        .is_ok()
+            })
             .cloned()
             .collect();
         for mm in mm_keys {

@@ -14,6 +14,7 @@ mod error;
 mod inclination;
 mod load;
 mod param;
+pub mod ranges;
 mod validate;
 mod vehicle;
 

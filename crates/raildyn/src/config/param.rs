@@ -371,9 +371,12 @@ impl Assignment {
     /// `…_m`).
     pub fn resolve(key: &str) -> Result<(Param, Unit), ConfigError> {
         match key.strip_suffix("_mm") {
-            Some(stem) if !key.ends_with("_n_mm") => {
-                Ok((format!("{stem}_m").parse::<Param>()?, Unit::Millimetre))
-            }
+            // Only a length key has a millimetre spelling; anything else is refused under the
+            // key as written (`wheelset.mass_kg_mm` is unknown, not `mass_kg_m`).
+            Some(stem) if !key.ends_with("_n_mm") => match format!("{stem}_m").parse::<Param>() {
+                Ok(p) => Ok((p, Unit::Millimetre)),
+                Err(_) => Ok((key.parse::<Param>()?, Unit::Si)),
+            },
             _ => Ok((key.parse::<Param>()?, Unit::Si)),
         }
     }

@@ -114,7 +114,8 @@ pub(crate) fn validate(c: &Config) -> Result<(), ConfigError> {
 
     positive("operation.speed_m_s", c.operation.speed_m_s)?;
     validate_creep(c)?;
-    validate_contact(c)
+    validate_contact(c)?;
+    super::ranges::check(c)
 }
 
 fn validate_creep(c: &Config) -> Result<(), ConfigError> {
@@ -169,6 +170,27 @@ fn validate_creep(c: &Config) -> Result<(), ConfigError> {
         cr.fastsim_grid_layout,
     )
     .map_err(|e| creep_key(&e))?;
+    // Every vertical spring and damper: none negative.
+    for (key, v) in [
+        (
+            "primary.vertical_stiffness_n_m",
+            c.primary.vertical_stiffness_n_m,
+        ),
+        (
+            "primary.vertical_damping_n_s_m",
+            c.primary.vertical_damping_n_s_m,
+        ),
+        (
+            "secondary.vertical_stiffness_n_m",
+            c.secondary.vertical_stiffness_n_m,
+        ),
+        (
+            "secondary.vertical_damping_n_s_m",
+            c.secondary.vertical_damping_n_s_m,
+        ),
+    ] {
+        non_negative(key, v)?;
+    }
     if cr.coefficients == CoefficientsFrom::Hertz && c.contact.model == ContactModel::Conical {
         return Err(ConfigError::Type {
             key: "creep.coefficients".into(),

@@ -126,7 +126,11 @@ pub enum ContactError {
         yaw_rad: f64,
     },
     /// No physical contact exists at this position for this model.
-    #[error("no valid contact at y = {y_m} m, yaw = {yaw_rad} rad: {reason}")]
+    #[error(
+        "no valid contact at y = {} m, yaw = {} rad: {reason}",
+        crate::invalid::number(*y_m),
+        crate::invalid::number(*yaw_rad)
+    )]
     OutsideDomain {
         /// Lateral displacement, m.
         y_m: f64,
@@ -137,7 +141,9 @@ pub enum ContactError {
     },
     /// The contact solver did not converge.
     #[error(
-        "contact solver did not converge at y = {y_m} m, yaw = {yaw_rad} rad after {iterations} iterations (last residual {residual_m:e} m)"
+        "contact solver did not converge at y = {} m, yaw = {} rad after {iterations} iterations (last residual {residual_m:e} m)",
+        crate::invalid::number(*y_m),
+        crate::invalid::number(*yaw_rad)
     )]
     NoConvergence {
         /// Lateral displacement, m.

@@ -74,6 +74,12 @@ pub trait CreepLaw: Send + Sync {
     fn name(&self) -> &'static str;
 }
 
+/// The largest creepage a law takes, |ξ| and |η|: 10 (1 is full slip; beyond ten nothing is
+/// physical and the laws' squares overflow long before f64 does).
+pub const MAX_CREEPAGE: f64 = 10.0;
+/// The largest spin creepage a law takes, 1/m.
+pub const MAX_SPIN_PER_M: f64 = 1e4;
+
 /// Errors of the contact-mechanics layer.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -98,20 +104,31 @@ pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), CreepError>
 impl CreepInput {
     /// Checks the inputs every law relies on.
     pub fn check(&self) -> Result<(), CreepError> {
-        for (name, v) in [
-            ("xi", self.xi),
-            ("eta", self.eta),
-            ("phi_per_m", self.phi_per_m),
-            ("speed_m_s", self.speed_m_s),
+        for (name, v, max, rule) in [
+            (
+                "xi",
+                self.xi,
+                MAX_CREEPAGE,
+                "must lie within ±10 (a creepage is a slip velocity over the rolling speed: 1 is full slip)",
+            ),
+            (
+                "eta",
+                self.eta,
+                MAX_CREEPAGE,
+                "must lie within ±10 (a creepage is a slip velocity over the rolling speed: 1 is full slip)",
+            ),
+            (
+                "phi_per_m",
+                self.phi_per_m,
+                MAX_SPIN_PER_M,
+                "must lie within ±10 000 1/m (sin δ/r0 of a flange is about 2 1/m)",
+            ),
         ] {
-            if !v.is_finite() {
-                return Err(CreepError::Invalid(InvalidInput::new(
-                    name,
-                    v,
-                    "must be finite",
-                )));
+            if !(v.is_finite() && v.abs() <= max) {
+                return Err(CreepError::Invalid(InvalidInput::new(name, v, rule)));
             }
         }
+        positive("speed_m_s", self.speed_m_s)?;
         positive("normal_load_n", self.normal_load_n)?;
         positive("a_m", self.a_m)?;
         positive("b_m", self.b_m)?;

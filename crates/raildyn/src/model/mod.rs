@@ -53,6 +53,19 @@ pub enum ModelError {
     Creep(#[from] CreepError),
 }
 
+/// An unloaded wheelset has no Hertz contact: with `creep.coefficients = "hertz"` the analyses
+/// that need its creep coefficients refuse it, naming the key (docs/model.md §6.4).
+fn unloaded_hertz(c: &Config) -> Result<(), ModelError> {
+    if c.creep.coefficients == CoefficientsFrom::Hertz && c.wheelset.load_kg == 0.0 {
+        return Err(ModelError::Creep(CreepError::Invalid(InvalidInput::new(
+            "wheelset.load_kg",
+            0.0,
+            "an unloaded wheelset has no Hertz contact, and creep.coefficients = \"hertz\" takes the creep coefficients from it: give them (creep.coefficients = \"given\", docs/model.md §6.4)",
+        ))));
+    }
+    Ok(())
+}
+
 /// A validated config with its contact geometry (and its elastic contact, where it is used).
 #[derive(Clone)]
 pub struct Model {
@@ -125,6 +138,7 @@ impl Model {
     /// The bogie with its wheelsets' contact, for steady curving.
     pub fn bogie(&self) -> Result<BogieModel, ModelError> {
         let c = &self.config;
+        unloaded_hertz(c)?;
         Ok(BogieModel {
             bogie: bogie_parameters(c),
             geometry: self.geometry.clone(),
@@ -184,6 +198,7 @@ impl Model {
                 "the contact model has none (knife-edge rails)",
             ))
         })?;
+        unloaded_hertz(c)?;
         let n = c.wheelset.load_kg * GRAVITY_M_S2 / (2.0 * centre.left.contact_angle_rad.cos());
         Ok(contact_mechanics(c, k.a_per_m(), k.b_per_m(), n)?.coefficients)
     }

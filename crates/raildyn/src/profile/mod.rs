@@ -28,8 +28,8 @@ pub enum ProfileError {
     /// Too few points.
     #[error("a profile needs at least 4 points, got {0}")]
     TooFew(usize),
-    /// A non-finite coordinate.
-    #[error("point {index}: ({y}, {z}) is not finite")]
+    /// A non-finite coordinate, or one beyond ±1 m.
+    #[error("point {index}: ({y}, {z}) is not finite or lies beyond ±1 m")]
     NotFinite {
         /// Index.
         index: usize,
@@ -63,7 +63,7 @@ impl Profile {
             return Err(ProfileError::TooFew(points.len()));
         }
         for (index, &(y, z)) in points.iter().enumerate() {
-            if !(y.is_finite() && z.is_finite()) {
+            if !(y.is_finite() && z.is_finite() && y.abs() <= 1.0 && z.abs() <= 1.0) {
                 return Err(ProfileError::NotFinite { index, y, z });
             }
         }

@@ -49,6 +49,7 @@ pub fn simpack(text: &str) -> Result<Profile, ReadError> {
     let mut in_points = false;
     let mut pts = Vec::new();
     let mut seen_begin = false;
+    let mut begin_line = 0;
     for (i, raw) in text.lines().enumerate() {
         let n = i + 1;
         let line = raw.split('!').next().unwrap_or("").trim();
@@ -58,6 +59,7 @@ pub fn simpack(text: &str) -> Result<Profile, ReadError> {
         if line == "point.begin" {
             in_points = true;
             seen_begin = true;
+            begin_line = n;
             continue;
         }
         if line == "point.end" {
@@ -69,12 +71,7 @@ pub fn simpack(text: &str) -> Result<Profile, ReadError> {
                 line: n,
                 reason: format!("expected two numbers y z, found {line:?}"),
             })?;
-            if !(y.is_finite() && z.is_finite()) {
-                return Err(ReadError::Line {
-                    line: n,
-                    reason: "a coordinate is not finite".into(),
-                });
-            }
+            coordinate(y, z, 1.0 / factor).map_err(|reason| ReadError::Line { line: n, reason })?;
             pts.push((y, z));
             continue;
         }
@@ -118,6 +115,14 @@ pub fn simpack(text: &str) -> Result<Profile, ReadError> {
             reason: "no point.begin … point.end block".into(),
         });
     }
+    if in_points {
+        return Err(ReadError::Line {
+            line: text.lines().count(),
+            reason: format!(
+                "the point block opened at line {begin_line} has no point.end: the file is cut short"
+            ),
+        });
+    }
     if inversion {
         pts.reverse();
     }
@@ -156,12 +161,10 @@ pub fn miniprof(text: &str) -> Result<Profile, ReadError> {
             line: i + 1,
             reason: format!("expected two numbers y z, found {line:?}"),
         })?;
-        if !(y.is_finite() && z.is_finite()) {
-            return Err(ReadError::Line {
-                line: i + 1,
-                reason: "a coordinate is not finite".into(),
-            });
-        }
+        coordinate(y, z, 1e-3).map_err(|reason| ReadError::Line {
+            line: i + 1,
+            reason,
+        })?;
         pts.push((y * 1e-3, z * 1e-3));
     }
     if let Some(n) = expected {
@@ -175,6 +178,22 @@ pub fn miniprof(text: &str) -> Result<Profile, ReadError> {
     Ok(Profile::new(&pts)?)
 }
 
+/// A profile's coordinate pair (in units of `metres_per_unit`): finite and within ±1 m, the
+/// reason otherwise.
+fn coordinate(y: f64, z: f64, metres_per_unit: f64) -> Result<(), String> {
+    if !(y.is_finite() && z.is_finite()) {
+        return Err("a coordinate is not finite".into());
+    }
+    if (y * metres_per_unit).abs() > 1.0 || (z * metres_per_unit).abs() > 1.0 {
+        return Err(format!(
+            "({}, {}) lies beyond ±1 m (a wheel or rail profile spans some 150 mm): not a profile in these units",
+            crate::invalid::number(y),
+            crate::invalid::number(z)
+        ));
+    }
+    Ok(())
+}
+
 /// Plain two columns `y z` (whitespace, comma or semicolon; `#` comments; a header allowed) in
 /// units of `metres_per_unit` (1e-3 for mm).
 pub fn plain(text: &str, metres_per_unit: f64) -> Result<Profile, ReadError> {
@@ -185,10 +204,10 @@ pub fn plain(text: &str, metres_per_unit: f64) -> Result<Profile, ReadError> {
             continue;
         }
         match two_numbers(line) {
-            Some((y, z)) if !(y.is_finite() && z.is_finite()) => {
+            Some((y, z)) if coordinate(y, z, metres_per_unit).is_err() => {
                 return Err(ReadError::Line {
                     line: i + 1,
-                    reason: "a coordinate is not finite".into(),
+                    reason: coordinate(y, z, metres_per_unit).err().unwrap_or_default(),
                 });
             }
             Some((y, z)) => pts.push((y * metres_per_unit, z * metres_per_unit)),

@@ -84,26 +84,20 @@ pub fn load(spec: &str, beta: f64) -> Result<Profile, String> {
         "60e1" | "uic60" => track::uic60_profile(beta).map_err(|e| format!("60e1: {e}")),
         _ => {
             let path = Path::new(spec);
-            let text = std::fs::read_to_string(path).map_err(|e| match e.kind() {
-                std::io::ErrorKind::NotFound => format!(
-                    "{}: {e}; it is not a built-in profile either ({})",
+            if !path.exists() {
+                return Err(format!(
+                    "{}: no such file; it is not a built-in profile either ({})",
                     path.display(),
                     built_in_names().join(", ")
-                ),
-                _ => format!("{}: {e}", path.display()),
-            })?;
+                ));
+            }
+            let text = crate::text_file::read(path)?;
             let ext = path
                 .extension()
                 .and_then(|e| e.to_str())
                 .unwrap_or("")
                 .to_lowercase();
-            parse(&text, &ext, 1e-3).map_err(|e| {
-                let e = e.to_string();
-                match e.strip_prefix("line ") {
-                    Some(rest) => format!("{}:{rest}", path.display()),
-                    None => format!("{}: {e}", path.display()),
-                }
-            })
+            parse(&text, &ext, 1e-3).map_err(|e| crate::text_file::located(path, &e))
         }
     }
 }

@@ -168,8 +168,10 @@ pub struct CurvingResult {
     pub wheelsets: [CurvingWheelset; 2],
     /// The bogie frame.
     pub bogie: CurvingBogie,
-    /// Car body lateral displacement relative to the bogie, `M̄·a_q/(4K̄y)` (eq. 12), signed, m.
-    pub car_body_lateral_rel_bogie_m: f64,
+    /// Car body lateral displacement relative to the bogie, `M̄·a_q/(4K̄y)` (eq. 12), signed, m;
+    /// `None` (JSON `null`) without a secondary lateral stiffness, where the body is laterally
+    /// free of the bogie.
+    pub car_body_lateral_rel_bogie_m: Option<f64>,
     /// What the solution should not be trusted for, in words (the CLI prints them to standard
     /// error): creep forces beyond friction (the linear law does not saturate).
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -393,11 +395,8 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
             yaw_rad: x.bogie_yaw_rad,
             lateral_m: x.bogie_lateral_m,
         },
-        car_body_lateral_rel_bogie_m: if ky_body > 0.0 {
-            -sign * model.bogie.body_share_kg * aq / ky_body
-        } else {
-            f64::NAN
-        },
+        car_body_lateral_rel_bogie_m: (ky_body > 0.0)
+            .then(|| -sign * model.bogie.body_share_kg * aq / ky_body),
         state: CurvingState {
             u,
             elastic: model.elastic.is_some(),
