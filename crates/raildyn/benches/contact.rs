@@ -73,3 +73,35 @@ fn elastic_wheel_direct(b: Bencher, y: f64) {
     let mut scratch = raildyn::contact::elastic::ElasticScratch::default();
     b.bench_local(|| e.wheel(1.0, black_box(&pose), &mut scratch).unwrap());
 }
+
+/// Issue 14 item 2: EN 15302 Annex B for 56 amplitudes (1.0–6.5 mm by 0.1 mm) on the Annex E
+/// Δr tables E1–E4 (target ≤ 0.2 ms each, E4 no slower than E1).
+#[divan::bench(args = ["E1", "E2", "E3", "E4"])]
+fn conicity_56_amplitudes(b: Bencher, case: &str) {
+    use raildyn::contact::conicity::{ConicityMethod, DeltaR};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("data/en15302")
+        .join(format!("{case}_delta_r.csv"));
+    let text = std::fs::read_to_string(path).unwrap();
+    let pts: Vec<(f64, f64)> = text
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let (a, b) = l.split_once(',')?;
+            Some((
+                a.trim().parse::<f64>().ok()? * 1e-3,
+                b.trim().parse::<f64>().ok()? * 1e-3,
+            ))
+        })
+        .collect();
+    let d = DeltaR::new(&pts).unwrap();
+    let amps: Vec<f64> = (10..66).map(|i| i as f64 * 1e-4).collect();
+    b.bench(|| {
+        amps.iter()
+            .map(|&a| {
+                d.equivalent_conicity(black_box(a), ConicityMethod::Integration)
+                    .unwrap_or(0.0)
+            })
+            .sum::<f64>()
+    });
+}

@@ -43,6 +43,8 @@ struct Row {
 struct Report {
     method: String,
     source: String,
+    /// Where Δr rises through zero: the centre of the motion and of the amplitudes, m.
+    centre_m: f64,
     rows: Vec<Row>,
     not_covered_m: Vec<f64>,
 }
@@ -142,6 +144,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     let report = Report {
         method: args.method.clone(),
         source,
+        centre_m: table.centre_m(),
         rows,
         not_covered_m: missing,
     };
@@ -159,9 +162,16 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         }
         Format::Table => {
             let mut s = format!(
-                "equivalent conicity ({}) of {}\n\n",
+                "equivalent conicity ({}) of {}\n",
                 report.method, report.source
             );
+            if report.centre_m != 0.0 {
+                s.push_str(&format!(
+                    "amplitudes about the centre y = {:.3} mm where Δr = 0 (EN 15302: an asymmetric wheelset's motion is about it)\n",
+                    report.centre_m * 1e3
+                ));
+            }
+            s.push('\n');
             let mut t = Table::new(&["amplitude[mm]", "tan γe"]);
             for r in &report.rows {
                 t.row(vec![

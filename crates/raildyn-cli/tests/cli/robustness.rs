@@ -150,3 +150,47 @@ fn devices_fifos_and_directories_are_refused_as_inputs() {
         }
     }
 }
+
+#[test]
+fn conicity_refuses_a_falling_delta_r_and_centres_an_asymmetric_one() {
+    let d = temp_dir("conicity-tables");
+    let falling = d.join("falling.csv");
+    let text: String = (-50..=50)
+        .map(|i| format!("{},{}\n", i as f64 * 0.1, -0.3 * i as f64 * 0.1))
+        .collect();
+    std::fs::write(&falling, text).unwrap();
+    let err = usage_error(&["conicity", "--delta-r", falling.to_str().unwrap()]);
+    assert!(
+        err.contains("falling.csv") && err.contains("nowhere rises through zero"),
+        "{err}"
+    );
+    // A cone of γ = 0.15 with wheels 2 mm apart in diameter (Δr(0) = 1 mm): the centre lies at
+    // −1/0.3 mm and tan γe = 0.15 about it (Klingel).
+    let shifted = d.join("shifted.csv");
+    let text: String = (-100..=100)
+        .map(|i| format!("{},{}\n", i as f64 * 0.1, 0.3 * i as f64 * 0.1 + 1.0))
+        .collect();
+    std::fs::write(&shifted, text).unwrap();
+    let o = raildyn(&[
+        "conicity",
+        "--delta-r",
+        shifted.to_str().unwrap(),
+        "--amplitudes-mm",
+        "1,3,6",
+        "--format",
+        "json",
+    ]);
+    let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(
+        (j["centre_m"].as_f64().unwrap() + 1e-3 / 0.3).abs() < 1e-12,
+        "{j}"
+    );
+    let rows = j["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 3, "{j}");
+    for r in rows {
+        assert!(
+            (r["equivalent_conicity"].as_f64().unwrap() - 0.15).abs() < 1e-9,
+            "{j}"
+        );
+    }
+}
