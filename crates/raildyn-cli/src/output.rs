@@ -34,16 +34,61 @@ pub fn emit(text: &str, path: Option<&Path>) -> anyhow::Result<()> {
     })
 }
 
-/// Writes through `f` into a temporary file next to `path`, then renames it over `path`.
+/// Where `--out PATH` writes: the end of its chain of symlinks (a link is written through, not
+/// replaced), which must be a regular file or not exist yet; a directory, device, FIFO or socket
+/// is refused.
+fn destination(path: &Path) -> anyhow::Result<std::path::PathBuf> {
+    let mut target = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&target) {
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(target),
+            Err(e) => {
+                return Err(UsageError(format!("{}: cannot write: {e}", path.display())).into());
+            }
+            Ok(m) if m.file_type().is_symlink() => {
+                let link = std::fs::read_link(&target).map_err(|e| {
+                    UsageError(format!("{}: cannot follow the link: {e}", path.display()))
+                })?;
+                target = match target.parent() {
+                    Some(dir) if link.is_relative() => dir.join(link),
+                    _ => link,
+                };
+            }
+            Ok(m) if m.is_file() => return Ok(target),
+            Ok(m) => {
+                let what = if m.is_dir() {
+                    "a directory"
+                } else {
+                    "a device, FIFO or socket"
+                };
+                return Err(UsageError(format!(
+                    "{}: is {what}; --out writes a regular file",
+                    path.display()
+                ))
+                .into());
+            }
+        }
+    }
+    Err(UsageError(format!(
+        "{}: too many levels of symbolic links",
+        path.display()
+    ))
+    .into())
+}
+
+/// Writes through `f` into a temporary file next to the destination (`path`, or the file a
+/// symlink at `path` leads to), then renames it over the destination, keeping an existing
+/// file's permissions.
 pub fn write_atomically(
     path: &Path,
     f: impl FnOnce(&mut dyn Write) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
-    let dir = path
+    let target = destination(path)?;
+    let dir = target
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    let name = path
+    let name = target
         .file_name()
         .ok_or_else(|| UsageError(format!("{}: not a file name", path.display())))?;
     let tmp = dir.join(format!(
@@ -61,7 +106,10 @@ pub fn write_atomically(
         w.flush().map_err(cannot)?;
         w.get_ref().sync_all().map_err(cannot)?;
         drop(w);
-        std::fs::rename(&tmp, path)
+        if let Ok(m) = std::fs::metadata(&target) {
+            let _ = std::fs::set_permissions(&tmp, m.permissions());
+        }
+        std::fs::rename(&tmp, &target)
             .map_err(|e| UsageError(format!("{}: cannot write: {e}", path.display())))?;
         Ok(())
     })();

@@ -194,3 +194,37 @@ fn conicity_refuses_a_falling_delta_r_and_centres_an_asymmetric_one() {
         );
     }
 }
+
+#[test]
+fn out_writes_through_symlinks_and_refuses_devices_and_directories() {
+    let d = temp_dir("out-targets");
+    let target = d.join("result.txt");
+    std::fs::write(&target, "old\n").unwrap();
+    let link = d.join("link.txt");
+    std::os::unix::fs::symlink("result.txt", &link).unwrap();
+    let o = raildyn(&["curve", "--out", link.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink()
+    );
+    assert!(
+        std::fs::read_to_string(&target)
+            .unwrap()
+            .contains("steady curving")
+    );
+    for bad in ["/dev/null", "/dev/full", d.to_str().unwrap()] {
+        let err = usage_error(&["curve", "--out", bad]);
+        assert!(err.contains(bad) && err.contains("regular file"), "{err}");
+    }
+    // The devices are still devices.
+    use std::os::unix::fs::FileTypeExt;
+    assert!(
+        std::fs::metadata("/dev/null")
+            .unwrap()
+            .file_type()
+            .is_char_device()
+    );
+}
