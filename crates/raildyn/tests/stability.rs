@@ -1,6 +1,6 @@
 //! Linear stability against `shared/reference/wheelset-dynamics.md` and the paper's Table 1.
 
-use raildyn::analysis::stability::{LinearSystem, StabilityError};
+use raildyn::analysis::stability::{Instability, LinearSystem, StabilityError};
 use raildyn::config::{Config, load};
 use raildyn::study::paper_stability::{
     PAPER_CONICITIES, PAPER_LOADS_KG, TABLE1_BETA_RAD, TABLE1_VC_M_S, critical_speed_vs_inclination,
@@ -67,6 +67,8 @@ fn free_wheelset_in_reduced_form_is_always_unstable() {
         .unwrap();
     let r = s.critical_speed(0.1, 300.0, 50).unwrap();
     assert!(r.unstable_from_start && r.critical_speed_m_s.is_none());
+    // The kinematic oscillation grows: an oscillatory instability, named so (issue 14 item 6).
+    assert_eq!(r.instability, Some(Instability::Hunting));
     for v in [1.0, 10.0, 100.0] {
         assert!(s.leading_eigenvalue(v).unwrap().0 > 0.0);
     }
@@ -386,4 +388,64 @@ fn profiles_restrained_wheelset_matches_the_closed_form_at_the_harmonic_conicity
         .unwrap();
     println!("restrained wheelset on profiles: Vc {vc:.4} m/s, closed form {closed:.4} m/s");
     assert!((vc / closed - 1.0).abs() < 1e-3, "{vc} vs {closed}");
+}
+
+#[test]
+fn a_wide_spread_of_inertias_gives_eigenvalues_that_agree_with_the_hurwitz_criterion() {
+    // Issue 14 item 6: with a yaw inertia of 1e-12 kg·m² the state matrix carries rows of 1e19
+    // beside rows of 1; unbalanced, faer's QR gave a real +3.0 at 10 m/s where the quartic
+    // det(Mλ² + Cλ + K) has the pair −0.081990 ± 7.610706i (its roots to 60 digits, mpmath
+    // `polyroots` on the same matrices), and "hunting at 0.000 Hz" at the Hurwitz critical speed.
+    let c = Config::default()
+        .with(raildyn::config::Param::WheelsetYawInertiaKgM2, 1e-12)
+        .unwrap();
+    let s = common::model(&c)
+        .stability_system(StabilityModel::FreeWheelset)
+        .unwrap();
+    let (re, im) = s.leading_eigenvalue(10.0).unwrap();
+    assert!(
+        (re + 0.081990).abs() < 1e-5 && (im - 7.610706).abs() < 1e-5,
+        "{re} {im}"
+    );
+    let r = s.critical_speed(1.0, 100.0, 50).unwrap();
+    let v = r.critical_speed_m_s.unwrap();
+    // mpmath: re = −0.00109 at 26 m/s, +0.0191 at 27 m/s, ω = 19.79–20.55 rad/s.
+    assert!(v > 26.0 && v < 27.0, "{v}");
+    assert_eq!(r.instability, Some(Instability::Hunting));
+    let f = r.hunting_frequency_hz.unwrap();
+    assert!(
+        f > 19.7 / std::f64::consts::TAU && f < 20.6 / std::f64::consts::TAU,
+        "{f}"
+    );
+}
+
+#[test]
+fn a_car_body_without_lateral_springs_is_neutral_not_unstable() {
+    // Issue 14 item 6: with secondary.lateral_stiffness_n_m = 0 the car body's lateral motion
+    // has λ = 0 at every speed; its round-off must not decide stability. The critical speed is
+    // that of a hunting pair, confirmed by the eigenvalues on either side.
+    let c = Config::default()
+        .with(raildyn::config::Param::SecondaryLateralStiffnessNM, 0.0)
+        .unwrap();
+    let s = common::model(&c)
+        .stability_system(StabilityModel::Vehicle)
+        .unwrap();
+    let r = s.critical_speed(1.0, 150.0, 60).unwrap();
+    let v = r.critical_speed_m_s.unwrap();
+    assert_eq!(r.instability, Some(Instability::Hunting));
+    assert!(r.hunting_frequency_hz.unwrap() > 1.0, "{r:?}");
+    assert!(s.leading_eigenvalue(0.999 * v).unwrap().0 <= 0.0);
+    assert!(s.leading_eigenvalue(1.001 * v).unwrap().0 > 0.0);
+}
+
+#[test]
+fn a_negative_stiffness_is_a_divergence_from_the_start() {
+    // m·ẍ + c·ẋ − k·x = 0: a real root √(k/m)-ish above zero at every speed, no oscillation.
+    let mut s = LinearSystem::zeros(&["x", "z"]);
+    s.mass = vec![1.0, 0.0, 0.0, 1.0];
+    s.stiffness = vec![-4.0, 0.0, 0.0, 9.0];
+    s.damping = vec![1.0, 0.0, 0.0, 1.0];
+    let r = s.critical_speed(1.0, 100.0, 20).unwrap();
+    assert!(r.unstable_from_start);
+    assert_eq!(r.instability, Some(Instability::Divergence));
 }

@@ -165,7 +165,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
                 "equivalent conicity ({}) of {}\n",
                 report.method, report.source
             );
-            if report.centre_m != 0.0 {
+            if report.centre_m.abs() >= 5e-7 {
                 s.push_str(&format!(
                     "amplitudes about the centre y = {:.3} mm where Δr = 0 (EN 15302: an asymmetric wheelset's motion is about it)\n",
                     report.centre_m * 1e3

@@ -56,6 +56,7 @@ struct Report {
     model: String,
     critical_speed_m_s: Option<f64>,
     hunting_frequency_hz: Option<f64>,
+    instability: Option<raildyn::analysis::stability::Instability>,
     stable_throughout: bool,
     unstable_from_start: bool,
     speed_min_m_s: f64,
@@ -143,6 +144,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         model: args.model.clone(),
         critical_speed_m_s: crit.critical_speed_m_s,
         hunting_frequency_hz: crit.hunting_frequency_hz,
+        instability: crit.instability,
         stable_throughout: crit.stable_throughout,
         unstable_from_start: crit.unstable_from_start,
         speed_min_m_s: crit.speed_min_m_s,
@@ -175,16 +177,30 @@ fn table(r: &Report) -> String {
         r.stable_throughout,
         r.unstable_from_start,
     ) {
-        (Some(v), _, _) => format!(
-            "critical speed {v:.3} m/s ({:.1} km/h), hunting at {:.3} Hz",
-            v * 3.6,
-            r.hunting_frequency_hz.unwrap_or(f64::NAN)
-        ),
+        (Some(v), _, _) => match r.hunting_frequency_hz {
+            Some(f) => format!(
+                "critical speed {v:.3} m/s ({:.1} km/h), hunting at {f:.3} Hz",
+                v * 3.6
+            ),
+            None => format!(
+                "critical speed {v:.3} m/s ({:.1} km/h), a divergence (a real eigenvalue crosses zero: no oscillation)",
+                v * 3.6
+            ),
+        },
         (None, true, _) => format!(
             "stable throughout {}–{} m/s",
             r.speed_min_m_s, r.speed_max_m_s
         ),
-        (None, _, _) => format!("unstable already at {} m/s", r.speed_min_m_s),
+        (None, _, _) => match r.instability {
+            Some(raildyn::analysis::stability::Instability::Divergence) => format!(
+                "unstable already at {} m/s, the lowest speed searched: a divergence (a real eigenvalue above zero)",
+                r.speed_min_m_s
+            ),
+            _ => format!(
+                "unstable already at {} m/s, the lowest speed searched: an oscillation grows",
+                r.speed_min_m_s
+            ),
+        },
     };
     let mut s = format!("model {}: {verdict}\n", r.model);
     if let Some(l) = &r.linearisation {

@@ -30,15 +30,50 @@ pub enum StabilityError {
         /// Speed, m/s.
         speed_m_s: f64,
     },
+    /// The critical speed found is not confirmed by the eigenvalues just below and above it.
+    #[error(
+        "the critical speed {speed_m_s} m/s is not confirmed by the eigenvalues (largest real part {below} 1/s just below, {above} 1/s just above): the model is too ill-conditioned to trust — check for inertias or stiffnesses many orders apart"
+    )]
+    Unconfirmed {
+        /// The speed found, m/s.
+        speed_m_s: f64,
+        /// The largest real part at 0.999·V, 1/s.
+        below: f64,
+        /// The largest real part at 1.001·V, 1/s.
+        above: f64,
+    },
 }
+
+/// How the system loses stability at the critical speed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Instability {
+    /// A complex pair crosses the imaginary axis (a Hopf bifurcation): hunting, at the pair's
+    /// frequency.
+    Hunting,
+    /// A real eigenvalue crosses zero: a non-oscillatory divergence, no frequency.
+    Divergence,
+}
+
+/// When the stiffness matrix K is singular (its smallest singular value below `NEUTRAL` times
+/// its largest: a rigid body's free motion, such as a car body without lateral springs), the
+/// state matrix has eigenvalues λ = 0 at every speed (K does not depend on V), computed as
+/// round-off; an eigenvalue with `|λ| ≤ NEUTRAL·ρ` (ρ the spectral radius) is then a neutral
+/// mode, which neither loses nor keeps stability and is left out of the verdict. With K
+/// regular no eigenvalue is left out (a real eigenvalue cannot cross zero as V varies, since
+/// det(state matrix) ∝ det K; a divergence shows only as unstable from the start).
+pub const NEUTRAL: f64 = 1e-9;
 
 /// The critical-speed result.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct CriticalSpeed {
     /// The lowest speed at which the largest real part crosses zero, m/s (`None`: no crossing).
     pub critical_speed_m_s: Option<f64>,
-    /// Frequency of the eigenvalue that crosses, Hz.
+    /// Frequency of the eigenvalue that crosses, Hz (`None` for a divergence).
     pub hunting_frequency_hz: Option<f64>,
+    /// How stability is lost at the critical speed, or at the lowest speed when unstable from
+    /// the start (`None` when stable throughout).
+    pub instability: Option<Instability>,
     /// Stable at every speed of the range.
     pub stable_throughout: bool,
     /// Unstable already at the lowest speed of the range.
@@ -139,12 +174,48 @@ impl LinearSystem {
         eigenvalues(&d, 2 * self.n()).ok_or(StabilityError::Eigen { speed_m_s })
     }
 
-    /// The eigenvalue with the largest real part at speed V.
+    /// The eigenvalue with the largest real part at speed V, neutral modes ([`NEUTRAL`]) left
+    /// out (`(0, 0)` if every mode is neutral); of a conjugate pair the one with positive
+    /// imaginary part.
     pub fn leading_eigenvalue(&self, speed_m_s: f64) -> Result<(f64, f64), StabilityError> {
         let ev = self.eigenvalues(speed_m_s)?;
-        // Of a conjugate pair, report the one with positive imaginary part.
-        let top = ev[0];
-        Ok((top.0, top.1.abs()))
+        let radius = ev.iter().map(|e| e.0.hypot(e.1)).fold(0.0, f64::max);
+        let floor = if self.stiffness_is_singular() {
+            NEUTRAL * radius
+        } else {
+            -1.0
+        };
+        Ok(ev
+            .iter()
+            .find(|e| e.0.hypot(e.1) > floor)
+            .map_or((0.0, 0.0), |e| (e.0, e.1.abs())))
+    }
+
+    /// Whether K is singular to [`NEUTRAL`] (smallest over largest singular value).
+    fn stiffness_is_singular(&self) -> bool {
+        let n = self.n();
+        let k = faer::Mat::<f64>::from_fn(n, n, |i, j| self.stiffness[i * n + j]);
+        match k.singular_values() {
+            Ok(sv) => {
+                let (hi, lo) = sv
+                    .iter()
+                    .fold((0.0f64, f64::INFINITY), |(h, l), &x| (h.max(x), l.min(x)));
+                lo <= NEUTRAL * hi
+            }
+            Err(_) => false,
+        }
+    }
+
+    /// Hunting or divergence, from the leading eigenvalue `(re, im)` at some speed.
+    fn instability_of(&self, speed_m_s: f64) -> Result<(Instability, f64), StabilityError> {
+        let ev = self.eigenvalues(speed_m_s)?;
+        let radius = ev.iter().map(|e| e.0.hypot(e.1)).fold(0.0, f64::max);
+        let (re, im) = self.leading_eigenvalue(speed_m_s)?;
+        Ok(if im > NEUTRAL * radius.min(im.hypot(re)) {
+            (Instability::Hunting, im)
+        } else {
+            (Instability::Divergence, 0.0)
+        })
     }
 
     /// Stability at speed V: by the Hurwitz criterion for two degrees of freedom (the quartic
@@ -186,6 +257,23 @@ impl LinearSystem {
         }
         let (re, im) = self.leading_eigenvalue(v)?;
         Ok((re <= 0.0, im))
+    }
+
+    /// Checks a critical speed `v` against the eigenvalues at 0.999·v (largest real part ≤ 0,
+    /// within round-off) and 1.001·v (> 0): whatever path found it (the Hurwitz criterion, the
+    /// regula falsi), the eigenvalues must agree.
+    fn confirm(&self, v: f64) -> Result<(), StabilityError> {
+        let below = self.leading_eigenvalue(0.999 * v)?.0;
+        let above = self.leading_eigenvalue(1.001 * v)?.0;
+        if above > 0.0 && below <= 0.0 {
+            Ok(())
+        } else {
+            Err(StabilityError::Unconfirmed {
+                speed_m_s: v,
+                below,
+                above,
+            })
+        }
     }
 
     /// The zero of the largest real part in `[lo, hi]` (stable at lo, unstable at hi): Illinois
@@ -257,6 +345,7 @@ impl LinearSystem {
         let mut result = CriticalSpeed {
             critical_speed_m_s: None,
             hunting_frequency_hz: None,
+            instability: None,
             stable_throughout: false,
             unstable_from_start: false,
             speed_min_m_s,
@@ -267,6 +356,7 @@ impl LinearSystem {
         let first = at(speed_min_m_s)?;
         if !first.0 {
             result.unstable_from_start = true;
+            result.instability = Some(self.instability_of(speed_min_m_s)?.0);
             return Ok(result);
         }
         // Geometric grid: the creep damping scales as 1/V.
@@ -295,9 +385,12 @@ impl LinearSystem {
                 } else {
                     self.refine_crossing(lo, hi)?
                 };
+                self.confirm(v)?;
                 result.critical_speed_m_s = Some(v);
-                let omega = self.leading_eigenvalue(v)?.1;
-                result.hunting_frequency_hz = Some(omega / (2.0 * std::f64::consts::PI));
+                let (kind, omega) = self.instability_of(v)?;
+                result.instability = Some(kind);
+                result.hunting_frequency_hz =
+                    (kind == Instability::Hunting).then(|| omega / (2.0 * std::f64::consts::PI));
                 return Ok(result);
             }
             lo = hi;

@@ -47,6 +47,7 @@ impl Analysis {
             Self::Stability(_) => &[
                 "critical_speed_m_s",
                 "hunting_frequency_hz",
+                "instability",
                 "stable_throughout",
                 "unstable_from_start",
             ],
