@@ -210,7 +210,7 @@ fn line(sweep: &Sweep, r: &Row, n_fields: usize) -> String {
     let grid = sweep.grid();
     for (p, i) in grid.parameters.iter().zip(grid.indexes(r.case)) {
         line.push(',');
-        push_field(&mut line, &p.values[i]);
+        push_field(&mut line, &p.text(i));
     }
     match &r.outcome {
         Ok(values) => {

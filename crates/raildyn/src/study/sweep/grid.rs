@@ -2,17 +2,90 @@
 //! (the last parameter varies fastest). Each value is typed once, when the grid is parsed
 //! ([`Assignment`]): a case is a list of typed changes of the base config, no text.
 
-use crate::config::{Assignment, ConfigError};
+use crate::config::{Assignment, Unit};
 
 /// One swept key with its values, as written and typed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Parameter {
     /// Dotted config key as written (`track.gauge_mm` for a key given in mm).
     pub key: String,
-    /// Values, each as written after `key=`.
-    pub values: Vec<String>,
-    /// The values typed: one change of the config each.
-    pub assignments: Vec<Assignment>,
+    values: Values,
+}
+
+/// A parameter's values: a list, typed once each, or a range `start + i·step`, generated on
+/// demand so that a grid of 10⁸ cases holds three numbers, not 10⁸ strings.
+#[derive(Debug, Clone, PartialEq)]
+enum Values {
+    List {
+        text: Vec<String>,
+        assignments: Vec<Assignment>,
+    },
+    Range {
+        start: f64,
+        step: f64,
+        n: u64,
+        /// The first value's assignment: the others differ only in the number.
+        template: Assignment,
+    },
+}
+
+impl Parameter {
+    /// Number of values.
+    pub fn len(&self) -> u64 {
+        match &self.values {
+            Values::List { text, .. } => text.len() as u64,
+            Values::Range { n, .. } => *n,
+        }
+    }
+
+    /// True without values (never, for a parsed parameter).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Value `i` as written after `key=` (a range's `start + i·step` to 12 significant digits).
+    pub fn text(&self, i: u64) -> std::borrow::Cow<'_, str> {
+        match &self.values {
+            Values::List { text, .. } => std::borrow::Cow::Borrowed(&text[i as usize]),
+            Values::Range { start, step, .. } => {
+                std::borrow::Cow::Owned(format!("{:?}", range_value(*start, *step, i)))
+            }
+        }
+    }
+
+    /// Value `i` typed: one change of the config.
+    pub fn assignment(&self, i: u64) -> std::borrow::Cow<'_, Assignment> {
+        match &self.values {
+            Values::List { assignments, .. } => {
+                std::borrow::Cow::Borrowed(&assignments[i as usize])
+            }
+            Values::Range {
+                start,
+                step,
+                template,
+                ..
+            } => {
+                let v = range_value(*start, *step, i);
+                let mut a = template.clone();
+                a.value = toml::Value::Float(match a.unit {
+                    Unit::Si => v,
+                    Unit::Millimetre => v / 1000.0,
+                });
+                std::borrow::Cow::Owned(a)
+            }
+        }
+    }
+
+    /// Every value as written (for tests and small grids).
+    pub fn texts(&self) -> Vec<String> {
+        (0..self.len()).map(|i| self.text(i).into_owned()).collect()
+    }
+}
+
+/// `start + i·step`, rounded to 12 significant digits so that 0.1 + 2·0.1 prints as 0.3.
+fn range_value(start: f64, step: f64, i: u64) -> f64 {
+    let v = start + i as f64 * step;
+    format!("{v:.11e}").parse().unwrap_or(v)
 }
 
 /// A grid of parameters.
@@ -51,18 +124,66 @@ pub fn parse_parameter(spec: &str) -> Result<Parameter, ParameterError> {
             "the key must be section.key, e.g. track.curve_radius_m",
         ));
     }
-    let values = parse_values(spec, rhs)?;
     let (param, unit) = Assignment::resolve(key).map_err(|e| bad(&e.to_string()))?;
-    let assignments = values
-        .iter()
-        .map(|v| Assignment::typed(param, key, unit, Assignment::value_of(v)))
-        .collect::<Result<Vec<_>, ConfigError>>()
-        .map_err(|e| bad(&e.to_string()))?;
+    let typed = |v: &str| {
+        Assignment::typed(param, key, unit, Assignment::value_of(v))
+            .map_err(|e| bad(&e.to_string()))
+    };
+    let values = match range_of(spec, rhs)? {
+        Some((start, step, n)) => Values::Range {
+            start,
+            step,
+            n,
+            template: typed(&format!("{start:?}"))?,
+        },
+        None => {
+            let text = parse_values(spec, rhs)?;
+            let assignments = text
+                .iter()
+                .map(|v| typed(v))
+                .collect::<Result<Vec<_>, _>>()?;
+            Values::List { text, assignments }
+        }
+    };
     Ok(Parameter {
         key: key.to_string(),
         values,
-        assignments,
     })
+}
+
+/// `start:stop:step` as `(start, step, number of values)`; `None` for a list.
+fn range_of(spec: &str, rhs: &str) -> Result<Option<(f64, f64, u64)>, ParameterError> {
+    let bad = |reason: &str| ParameterError {
+        spec: spec.to_string(),
+        reason: reason.to_string(),
+    };
+    let parts: Vec<&str> = rhs.trim().split(':').collect();
+    match parts.len() {
+        1 => Ok(None),
+        3 => {
+            let num = |s: &str, what: &str| {
+                s.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| bad(&format!("{what} is not a finite number")))
+            };
+            let (start, stop, step) = (
+                num(parts[0], "start")?,
+                num(parts[1], "stop")?,
+                num(parts[2], "step")?,
+            );
+            if step == 0.0 || (stop - start) * step < 0.0 {
+                return Err(bad("the step must be non-zero and lead from start to stop"));
+            }
+            let n = ((stop - start) / step + 1e-9).floor();
+            if n + 1.0 > MAX_CASES as f64 {
+                return Err(bad("too many values"));
+            }
+            Ok(Some((start, step, n as u64 + 1)))
+        }
+        _ => Err(bad("a range is start:stop:step")),
+    }
 }
 
 /// The values of `start:stop:step` (stop included within rounding, each `start + i·step` to 12
@@ -73,45 +194,16 @@ pub fn parse_values(spec: &str, rhs: &str) -> Result<Vec<String>, ParameterError
         reason: reason.to_string(),
     };
     let rhs = rhs.trim();
-    let parts: Vec<&str> = rhs.split(':').collect();
-    let values = if parts.len() == 3 {
-        let num = |s: &str, what: &str| {
-            s.trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| bad(&format!("{what} is not a finite number")))
-        };
-        let (start, stop, step) = (
-            num(parts[0], "start")?,
-            num(parts[1], "stop")?,
-            num(parts[2], "step")?,
-        );
-        if step == 0.0 || (stop - start) * step < 0.0 {
-            return Err(bad("the step must be non-zero and lead from start to stop"));
-        }
-        let n = ((stop - start) / step + 1e-9).floor();
-        if n + 1.0 > MAX_CASES as f64 {
-            return Err(bad("too many values"));
-        }
-        // start + i·step, rounded to 12 significant digits so that 0.1 + 2·0.1 prints as 0.3.
-        (0..=n as u64)
-            .map(|i| {
-                let v = start + i as f64 * step;
-                let r: f64 = format!("{v:.11e}").parse().unwrap_or(v);
-                format!("{r:?}")
-            })
-            .collect()
-    } else if parts.len() == 1 {
-        let v: Vec<String> = rhs.split(',').map(|s| s.trim().to_string()).collect();
-        if v.iter().any(String::is_empty) {
-            return Err(bad("an empty value in the list"));
-        }
-        v
-    } else {
-        return Err(bad("a range is start:stop:step"));
-    };
-    Ok(values)
+    if let Some((start, step, n)) = range_of(spec, rhs)? {
+        return Ok((0..n)
+            .map(|i| format!("{:?}", range_value(start, step, i)))
+            .collect());
+    }
+    let v: Vec<String> = rhs.split(',').map(|s| s.trim().to_string()).collect();
+    if v.iter().any(String::is_empty) {
+        return Err(bad("an empty value in the list"));
+    }
+    Ok(v)
 }
 
 impl Grid {
@@ -119,7 +211,7 @@ impl Grid {
     pub fn len(&self) -> u64 {
         self.parameters
             .iter()
-            .fold(1u64, |n, p| n.saturating_mul(p.values.len() as u64))
+            .fold(1u64, |n, p| n.saturating_mul(p.len()))
     }
 
     /// True when the grid has no case.
@@ -127,23 +219,21 @@ impl Grid {
         self.len() == 0
     }
 
-    /// The values of case `i` (last parameter fastest).
-    pub fn case(&self, mut i: u64) -> Vec<&str> {
-        let mut out = vec![""; self.parameters.len()];
-        for (k, p) in self.parameters.iter().enumerate().rev() {
-            let n = p.values.len() as u64;
-            out[k] = &p.values[(i % n) as usize];
-            i /= n;
-        }
-        out
+    /// The values of case `i` as written (last parameter fastest).
+    pub fn case(&self, i: u64) -> Vec<String> {
+        self.parameters
+            .iter()
+            .zip(self.indexes(i))
+            .map(|(p, k)| p.text(k).into_owned())
+            .collect()
     }
 
     /// The index of each parameter's value in case `i` (last parameter fastest).
-    pub fn indexes(&self, mut i: u64) -> Vec<usize> {
+    pub fn indexes(&self, mut i: u64) -> Vec<u64> {
         let mut out = vec![0; self.parameters.len()];
         for (k, p) in self.parameters.iter().enumerate().rev() {
-            let n = p.values.len() as u64;
-            out[k] = (i % n) as usize;
+            let n = p.len();
+            out[k] = i % n;
             i /= n;
         }
         out
@@ -166,9 +256,9 @@ mod tests {
     #[test]
     fn ranges_lists_and_the_grid_order() {
         let p = parse_parameter("track.curve_radius_m=200:300:50").unwrap();
-        assert_eq!(p.values, ["200.0", "250.0", "300.0"]);
+        assert_eq!(p.texts(), ["200.0", "250.0", "300.0"]);
         let q = parse_parameter("contact.model=two-arc-linear, two-arc-exact").unwrap();
-        assert_eq!(q.values, ["two-arc-linear", "two-arc-exact"]);
+        assert_eq!(q.texts(), ["two-arc-linear", "two-arc-exact"]);
         let g = Grid {
             parameters: vec![p, q],
         };
@@ -178,7 +268,7 @@ mod tests {
         assert_eq!(g.case(5), ["300.0", "two-arc-exact"]);
         // 0.1 steps stay exact to the printed digit: values are start + i·step.
         let r = parse_parameter("contact.equivalent_conicity=0.1:0.3:0.1").unwrap();
-        assert_eq!(r.values, ["0.1", "0.2", "0.3"]);
+        assert_eq!(r.texts(), ["0.1", "0.2", "0.3"]);
         assert!(parse_parameter("track.curve_radius_m=300:200:50").is_err());
         assert!(parse_parameter("track.curve_radius_m=1:2:0").is_err());
         assert_eq!(

@@ -167,11 +167,7 @@ impl Sweep {
 
     /// The first case of the warm-start chain that holds case `c`.
     fn chain_start(&self, c: u64) -> u64 {
-        let run = self
-            .grid
-            .parameters
-            .last()
-            .map_or(1, |p| p.values.len() as u64);
+        let run = self.grid.parameters.last().map_or(1, |p| p.len());
         c - (c % run) % WARM_CHAIN
     }
 
@@ -206,11 +202,7 @@ impl Sweep {
         let mut pieces = Vec::new();
         let mut a = cases.start;
         while a < end {
-            let run = self
-                .grid
-                .parameters
-                .last()
-                .map_or(1, |p| p.values.len() as u64);
+            let run = self.grid.parameters.last().map_or(1, |p| p.len());
             let start = self.chain_start(a);
             // The chain ends WARM_CHAIN cases on, or where its run of the last parameter does.
             let b = (start + WARM_CHAIN).min(start - start % run + run).min(end);
@@ -231,23 +223,23 @@ impl Sweep {
 
     /// A validation error of case `idx` located at the swept key that caused it, as a `--set`
     /// of that key would be.
-    fn locate(&self, mut e: ConfigError, idx: &[usize]) -> String {
+    fn locate(&self, mut e: ConfigError, idx: &[u64]) -> String {
         let at = e.key().and_then(|key| {
             self.grid
                 .parameters
                 .iter()
                 .zip(idx)
                 .rev()
-                .find(|(p, i)| p.assignments[**i].param.key() == key)
+                .find(|(p, i)| p.assignment(**i).param.key() == key)
         });
         if let Some((p, &i)) = at {
-            let a = &p.assignments[i];
+            let a = p.assignment(i);
             if a.unit == Unit::Millimetre {
                 if let ConfigError::Invalid { input, .. } = &mut e {
                     input.name = a.key.clone().into();
                 }
             }
-            e.set_location(Location::Override(format!("{}={}", p.key, p.values[i])));
+            e.set_location(Location::Override(format!("{}={}", p.key, p.text(i))));
         }
         e.report(None)
     }
@@ -257,7 +249,7 @@ impl Sweep {
         let idx = self.grid.indexes(c);
         let mut cfg = self.base.clone();
         for (p, &i) in self.grid.parameters.iter().zip(&idx) {
-            p.assignments[i]
+            p.assignment(i)
                 .apply(&mut cfg)
                 .map_err(|e| self.locate(e, &idx))?;
         }
