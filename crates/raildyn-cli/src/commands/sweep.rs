@@ -82,6 +82,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     }
     let a = &args.run;
     let base = load_config(config, sets)?;
+    let base_text = toml::to_string(&base).unwrap_or_default();
     let grid = Grid {
         parameters: a
             .params
@@ -148,7 +149,16 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     header.extend(sweep.grid().parameters.iter().map(|p| p.key.clone()));
     header.extend(fields.iter().cloned());
     header.push("error".into());
+    let identity = (n > 1).then(|| ShardId {
+        k,
+        n,
+        cases: total,
+        sweep: sweep_fingerprint(&base_text, a, &fields),
+    });
     let write = |out: &mut dyn Write| -> anyhow::Result<()> {
+        if let Some(id) = &identity {
+            writeln!(out, "{}", id.line())?;
+        }
         writeln!(out, "{}", header.join(","))?;
         let mut j = mine.start;
         while j < mine.end {
@@ -242,47 +252,161 @@ fn line(sweep: &Sweep, r: &Row, n_fields: usize) -> String {
     line
 }
 
+/// What a shard says of itself on its first line: which of how many stretches of which sweep.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct ShardId {
+    k: u64,
+    n: u64,
+    cases: u64,
+    /// FNV-1a of the sweep's description (configuration, analysis, model, fields, grid).
+    sweep: u64,
+}
+
+/// The first word of a shard's identity line.
+const SHARD_MARK: &str = "# raildyn sweep shard";
+
+impl ShardId {
+    fn line(&self) -> String {
+        format!(
+            "{SHARD_MARK} {}/{} of {} cases, sweep {:016x}",
+            self.k, self.n, self.cases, self.sweep
+        )
+    }
+
+    fn parse(line: &str) -> Option<ShardId> {
+        let rest = line.strip_prefix(SHARD_MARK)?.trim();
+        let (kn, rest) = rest.split_once(" of ")?;
+        let (k, n) = kn.split_once('/')?;
+        let (cases, rest) = rest.split_once(" cases, sweep ")?;
+        Some(ShardId {
+            k: k.parse().ok()?,
+            n: n.parse().ok()?,
+            cases: cases.parse().ok()?,
+            sweep: u64::from_str_radix(rest.trim(), 16).ok()?,
+        })
+    }
+
+    /// The cases of this shard: the k-th of n contiguous stretches.
+    fn range(&self) -> std::ops::Range<u64> {
+        let share = |i: u64| (u128::from(self.cases) * u128::from(i) / u128::from(self.n)) as u64;
+        share(self.k)..share(self.k + 1)
+    }
+}
+
+/// FNV-1a (64 bits) of everything that decides a sweep's rows: raildyn's version, the effective
+/// base configuration, the analysis, the model, the fields and the grid as given.
+fn sweep_fingerprint(base_toml: &str, a: &RunArgs, fields: &[String]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |s: &str| {
+        for b in s.bytes().chain(std::iter::once(0)) {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    };
+    eat(env!("CARGO_PKG_VERSION"));
+    eat(base_toml);
+    eat(&a.analysis);
+    eat(&a.model);
+    for f in fields {
+        eat(f);
+    }
+    for p in &a.params {
+        eat(p);
+    }
+    h
+}
+
+/// Joins shards into the unsharded CSV, streaming: every shard must carry its identity line,
+/// all of one sweep, the n shards each exactly once, each with all of its cases in order and
+/// every line complete; anything else is refused naming the file.
 fn merge(files: &[PathBuf], out: Option<&Path>) -> anyhow::Result<()> {
-    let mut header: Option<String> = None;
-    let mut rows: Vec<(u64, String)> = Vec::new();
+    let bad = |f: &Path, line: usize, why: &str| -> anyhow::Error {
+        UsageError(format!("{}:{line}: {why}", f.display())).into()
+    };
+    // First pass: the identity and header of each shard.
+    let mut shards: Vec<(ShardId, String, &PathBuf)> = Vec::new();
     for f in files {
-        let file = std::fs::File::open(f)
-            .map_err(|e| UsageError(format!("{}: cannot read: {e}", f.display())))?;
-        let mut lines = std::io::BufReader::new(file).lines();
-        let h = lines
-            .next()
-            .transpose()?
-            .ok_or_else(|| UsageError(format!("{}: empty file", f.display())))?;
-        match &header {
-            None => header = Some(h),
-            Some(first) if *first != h => {
-                return Err(UsageError(format!(
-                    "{}:1: the header differs from the first shard's",
-                    f.display()
-                ))
-                .into());
-            }
-            Some(_) => {}
+        let text = first_lines(f, 2)?;
+        let id = text
+            .first()
+            .and_then(|l| ShardId::parse(l))
+            .ok_or_else(|| {
+                bad(
+                    f,
+                    1,
+                    "not a shard of `raildyn sweep --shard k/n` (its first line names the shard)",
+                )
+            })?;
+        let header = text
+            .get(1)
+            .cloned()
+            .ok_or_else(|| bad(f, 2, "no header line: the shard is cut short"))?;
+        shards.push((id, header, f));
+    }
+    let Some((first, first_header, first_file)) = shards.first().cloned() else {
+        return Err(UsageError("no shards given".into()).into());
+    };
+    for (id, header, f) in &shards {
+        if (id.n, id.cases, id.sweep) != (first.n, first.cases, first.sweep) {
+            return Err(bad(
+                f,
+                1,
+                &format!(
+                    "a shard of another sweep ({}) than {}'s ({})",
+                    id.line().trim_start_matches("# "),
+                    first_file.display(),
+                    first.line().trim_start_matches("# ")
+                ),
+            ));
         }
-        for (n, line) in lines.enumerate() {
-            let line = line?;
-            let case: u64 = line
-                .split(',')
-                .next()
-                .and_then(|c| c.parse().ok())
-                .ok_or_else(|| UsageError(format!("{}:{}: no case number", f.display(), n + 2)))?;
-            rows.push((case, line));
+        if *header != first_header {
+            return Err(bad(f, 2, "the header differs from the first shard's"));
         }
     }
-    rows.sort_by_key(|r| r.0);
-    if rows.windows(2).any(|w| w[0].0 == w[1].0) {
-        return Err(UsageError("the shards overlap: a case appears twice".into()).into());
+    shards.sort_by_key(|s| s.0.k);
+    for w in shards.windows(2) {
+        if w[0].0.k == w[1].0.k {
+            return Err(bad(
+                w[1].2,
+                1,
+                &format!(
+                    "shard {}/{} is given twice (also {})",
+                    w[1].0.k,
+                    first.n,
+                    w[0].2.display()
+                ),
+            ));
+        }
     }
-    let header = header.unwrap_or_default();
+    let present: Vec<u64> = shards.iter().map(|s| s.0.k).collect();
+    let missing: Vec<ShardId> = (0..first.n)
+        .filter(|k| !present.contains(k))
+        .map(|k| ShardId { k, ..first.clone() })
+        .collect();
+    if !missing.is_empty() {
+        let cases: u64 = missing
+            .iter()
+            .map(|m| m.range().end - m.range().start)
+            .sum();
+        let names: Vec<String> = missing.iter().map(|m| format!("{}/{}", m.k, m.n)).collect();
+        return Err(UsageError(format!(
+            "the merge lacks shard(s) {} of sweep {:016x}: {cases} of its {} cases would be missing",
+            names.join(", "),
+            first.sweep,
+            first.cases
+        ))
+        .into());
+    }
+    let columns = csv_columns(&first_header);
+    // Every row checked before one is written: a refused merge writes nothing, not even to
+    // standard output.
+    for (id, _, f) in &shards {
+        copy_rows(f, id, columns, None)?;
+    }
     let write = |o: &mut dyn Write| -> anyhow::Result<()> {
-        writeln!(o, "{header}")?;
-        for (_, l) in &rows {
-            writeln!(o, "{l}")?;
+        writeln!(o, "{first_header}")?;
+        for (id, _, f) in &shards {
+            copy_rows(f, id, columns, Some(&mut *o))?;
         }
         Ok(())
     };
@@ -295,4 +419,113 @@ fn merge(files: &[PathBuf], out: Option<&Path>) -> anyhow::Result<()> {
         }
         Some(p) => write_atomically(p, write),
     }
+}
+
+/// The first `n` lines of a shard (a regular file), as text.
+fn first_lines(f: &Path, n: usize) -> anyhow::Result<Vec<String>> {
+    let file = open_shard(f)?;
+    let mut out = Vec::new();
+    for (i, line) in std::io::BufReader::new(file).lines().take(n).enumerate() {
+        out.push(
+            line.map_err(|e| UsageError(format!("{}:{}: not text: {e}", f.display(), i + 1)))?,
+        );
+    }
+    Ok(out)
+}
+
+fn open_shard(f: &Path) -> anyhow::Result<std::fs::File> {
+    let meta = std::fs::metadata(f)
+        .map_err(|e| UsageError(format!("{}: cannot read: {e}", f.display())))?;
+    if !meta.is_file() {
+        return Err(UsageError(format!("{}: is not a regular file", f.display())).into());
+    }
+    std::fs::File::open(f)
+        .map_err(|e| UsageError(format!("{}: cannot read: {e}", f.display())).into())
+}
+
+/// Checks a shard's rows, and copies them to `o` if given: each the next case of the shard's
+/// stretch, with the header's number of columns (outside quotes) and a line ending; then that
+/// none is missing.
+fn copy_rows(
+    f: &Path,
+    id: &ShardId,
+    columns: usize,
+    mut o: Option<&mut dyn Write>,
+) -> anyhow::Result<()> {
+    let mut reader = std::io::BufReader::new(open_shard(f)?);
+    let range = id.range();
+    let mut next = range.start;
+    let mut buf = Vec::new();
+    let mut line_no = 0usize;
+    loop {
+        buf.clear();
+        let read = reader
+            .read_until(b'\n', &mut buf)
+            .map_err(|e| UsageError(format!("{}: cannot read: {e}", f.display())))?;
+        if read == 0 {
+            break;
+        }
+        line_no += 1;
+        if line_no <= 2 {
+            continue;
+        }
+        let cut = || {
+            UsageError(format!(
+                "{}:{line_no}: the line is cut short (the shard is truncated)",
+                f.display()
+            ))
+        };
+        if buf.last() != Some(&b'\n') {
+            return Err(cut().into());
+        }
+        let line = std::str::from_utf8(&buf[..buf.len() - 1])
+            .map_err(|_| UsageError(format!("{}:{line_no}: not text", f.display())))?;
+        let case: Option<u64> = line.split(',').next().and_then(|c| c.parse().ok());
+        if case != Some(next) || next >= range.end {
+            return Err(UsageError(format!(
+                "{}:{line_no}: expected case {next} of shard {}/{} (cases {}–{}), found {:?}",
+                f.display(),
+                id.k,
+                id.n,
+                range.start,
+                range.end.saturating_sub(1),
+                line.split(',').next().unwrap_or("")
+            ))
+            .into());
+        }
+        if csv_columns(line) != columns {
+            return Err(cut().into());
+        }
+        if let Some(o) = o.as_mut() {
+            o.write_all(&buf)?;
+        }
+        next += 1;
+    }
+    if next != range.end {
+        return Err(UsageError(format!(
+            "{}: shard {}/{} ends at case {next} of {}–{}: {} case(s) missing (the shard is truncated)",
+            f.display(),
+            id.k,
+            id.n,
+            range.start,
+            range.end.saturating_sub(1),
+            range.end - next
+        ))
+        .into());
+    }
+    Ok(())
+}
+
+/// Number of CSV fields of a line (commas outside double quotes, plus one).
+fn csv_columns(line: &str) -> usize {
+    let mut quoted = false;
+    let mut n = 1;
+    for c in line.chars() {
+        match c {
+            '"' => quoted = !quoted,
+            ',' if !quoted => n += 1,
+            _ => {}
+        }
+    }
+    n
 }

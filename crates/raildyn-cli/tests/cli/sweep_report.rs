@@ -264,3 +264,72 @@ fn conicity_from_a_file_and_from_the_geometry() {
     let e = usage_error(&["conicity", "--delta-r", f.to_str().unwrap()]);
     assert!(e.ends_with("dr.csv:4: expected two numbers y, Δr"), "{e}");
 }
+
+#[test]
+fn sweep_merge_refuses_missing_truncated_foreign_and_garbage_shards() {
+    // Issue 14 item 11: each shard names its sweep and its stretch; merge checks both.
+    let dir = temp_dir("merge-checks");
+    let shard = |k: u32, grid: &str| {
+        let f = dir.join(format!("{grid}-{k}.csv"));
+        let o = raildyn(&[
+            "sweep",
+            "--quiet",
+            "--param",
+            &format!("track.curve_radius_m={grid}"),
+            "--shard",
+            &format!("{k}/3"),
+            "--out",
+            f.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        f
+    };
+    let s: Vec<PathBuf> = (0..3).map(|k| shard(k, "300:1200:100")).collect();
+    let p = |f: &PathBuf| f.to_str().unwrap().to_string();
+    let merge = |files: &[String]| {
+        let mut a = vec!["sweep".to_string(), "merge".into()];
+        a.extend_from_slice(files);
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        let o = raildyn(&a);
+        assert!(o.stdout.is_empty(), "a refused merge writes nothing");
+        usage_error(&a)
+    };
+    let err = merge(&[p(&s[0]), p(&s[2])]);
+    assert!(
+        err.contains("lacks shard(s) 1/3") && err.contains("3 of its 10 cases"),
+        "{err}"
+    );
+    // Cut mid-row, and cut at a row's end.
+    let text = std::fs::read_to_string(&s[1]).unwrap();
+    let cut = dir.join("cut.csv");
+    std::fs::write(&cut, &text[..text.len() - 20]).unwrap();
+    let err = merge(&[p(&s[0]), p(&cut), p(&s[2])]);
+    assert!(
+        err.contains("cut.csv:") && err.contains("cut short"),
+        "{err}"
+    );
+    let short = dir.join("short.csv");
+    let keep: String = text.lines().take(4).map(|l| format!("{l}\n")).collect();
+    std::fs::write(&short, keep).unwrap();
+    let err = merge(&[p(&s[0]), p(&short), p(&s[2])]);
+    assert!(
+        err.contains("short.csv") && err.contains("1 case(s) missing"),
+        "{err}"
+    );
+    // A shard of another grid, a garbage file, a shard given twice.
+    let other = shard(1, "300:1300:100");
+    let err = merge(&[p(&s[0]), p(&other), p(&s[2])]);
+    assert!(
+        err.contains("300:1300:100-1.csv:1") && err.contains("another sweep"),
+        "{err}"
+    );
+    let garbage = dir.join("garbage.csv");
+    std::fs::write(&garbage, "case,x\n0,1\n").unwrap();
+    let err = merge(&[p(&s[0]), p(&garbage), p(&s[2])]);
+    assert!(
+        err.contains("garbage.csv:1") && err.contains("not a shard"),
+        "{err}"
+    );
+    let err = merge(&[p(&s[0]), p(&s[0]), p(&s[2])]);
+    assert!(err.contains("given twice"), "{err}");
+}
