@@ -269,6 +269,58 @@ fn fastsim_reproduces_tractcurv() {
     }
 }
 
+/// CONTACT's `examples/fastsim.inp`: a = 8, b = 4 mm, N = 82 kN, μ = 0.3, G = 82 GPa, ν = 0.28,
+/// ξ = 0, η = −6.25e-4, φ = 0.000625 1/mm.
+fn contact_spin_case() -> CreepInput {
+    let (a, b, g) = (8e-3, 4e-3, 82e9);
+    let k = kalker_coefficients(a / b, 0.28).unwrap();
+    CreepInput {
+        xi: 0.0,
+        eta: -6.25e-4,
+        phi_per_m: 0.625,
+        normal_load_n: 82e3,
+        a_m: a,
+        b_m: b,
+        friction: 0.3,
+        coefficients: CreepCoefficients::from_kalker(a, b, g, &k).unwrap(),
+        speed_m_s: 30.0,
+    }
+}
+
+#[test]
+fn fastsim_contact_grid_reproduces_contacts_spin_example() {
+    // Issue 14 item 3. CONTACT's own FASTSIM output (`examples/fastsim.ref_out`, cases 2, 3, 5):
+    // FY/(μN) = −0.6118, MZ = −3.900e4 N·mm (parabolic bound, 44 × 44); −0.6016, −4.829e4
+    // (elliptic, 44 × 44); −0.6359, −3.798e4 (parabolic, 200 × 200). Reproduced within 0.5 %
+    // with CONTACT's blending of the flexibilities at large creepage (`simpflex`) and its spin
+    // term a sixth of a cell toward the leading edge (`facphi`); without them, 7 % above.
+    // Measured: −0.61182/−39.001, −0.60104/−48.289, −0.63530/−38.002.
+    let i = contact_spin_case();
+    for (bound, n, fy_want, mz_want) in [
+        (TractionBound::Parabolic, 44, -0.6118, -39.00),
+        (TractionBound::Elliptic, 44, -0.6016, -48.29),
+        (TractionBound::Parabolic, 200, -0.6359, -37.98),
+    ] {
+        let f = Fastsim::new(n, n, bound, GridLayout::Contact)
+            .unwrap()
+            .forces(&i);
+        let fy = f.fy_n / (0.3 * 82e3);
+        println!(
+            "{bound:?} {n}×{n}: FY/(μN) {fy:.5} (CONTACT {fy_want}), MZ {:.3} N·m (CONTACT {mz_want})",
+            f.mz_n_m
+        );
+        assert!(
+            ((fy - fy_want) / fy_want).abs() < 0.005,
+            "{bound:?} {n}: {fy}"
+        );
+        assert!(
+            ((f.mz_n_m - mz_want) / mz_want).abs() < 0.005,
+            "{bound:?} {n}: {}",
+            f.mz_n_m
+        );
+    }
+}
+
 #[test]
 fn fastsim_strips_converge_to_the_continuum() {
     // The strip layout converges as O(1/n²); the continuum simplified theory for tractcurv at

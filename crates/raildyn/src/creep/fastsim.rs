@@ -39,9 +39,11 @@ pub enum GridLayout {
     Strips,
     /// CONTACT's rectangular grid: `nx × ny` cells over 1.1 × the ellipse's bounding box, the
     /// cells whose centres lie inside the ellipse active, and the first active cell of each row
-    /// taking a full cell of slip. This reproduces CONTACT's FASTSIM runs (`tractcurv`); at
-    /// 48 × 44 it carries a discretisation bias of about +2.7 % at small creepage
-    /// (docs/VALIDATION.md).
+    /// taking a full cell of slip, the flexibilities blended toward one at large creepage and
+    /// the spin term taken a sixth of a cell toward the leading edge, as CONTACT's FASTSIM does
+    /// (its `simpflex` and `facphi`). This reproduces CONTACT's FASTSIM runs (`tractcurv`, and
+    /// `examples/fastsim` with spin, to 0.1 %); at 48 × 44 it carries a discretisation bias of
+    /// about +2.7 % at small creepage (docs/VALIDATION.md).
     Contact,
 }
 
@@ -161,14 +163,59 @@ impl Fastsim {
     }
 }
 
+/// CONTACT's blending of the three flexibilities toward one at large creepage (its `simpflex`,
+/// for prescribed creepages): with the characteristic creepages `μN/f11`, `μN/f22` and
+/// `f_crp = √((ξ² + η²)/((μN/f11)² + (μN/f22)²))`, each `L_i` moves toward
+/// `L_crss = (ξ² + η² + (φ·3πa/32)²)/(ξ²/L1 + η²/L2 + (φ·3πa/32)²/L3)` with the weight
+/// `min(1, f_crp/3)`. Takes and returns the inverse flexibilities `1/L_i`.
+fn blended(k1: f64, k2: f64, k3: f64, i: &CreepInput) -> (f64, f64, f64) {
+    let c = &i.coefficients;
+    let mu_n = i.friction * i.normal_load_n;
+    let (ch_x, ch_y) = (mu_n / c.f11_n, mu_n / c.f22_n);
+    let (xi2, eta2) = (i.xi * i.xi, i.eta * i.eta);
+    let characteristic = ch_x * ch_x + ch_y * ch_y;
+    if !(characteristic.is_finite() && characteristic > 0.0) {
+        return (k1, k2, k3);
+    }
+    let f_crp = ((xi2 + eta2) / characteristic).sqrt().max(1e-10);
+    let w = (f_crp / 3.0).clamp(0.0, 1.0);
+    let spin = i.phi_per_m * 3.0 * PI * i.a_m / 32.0;
+    let spin2 = spin * spin;
+    let numer = xi2 + eta2 + spin2;
+    let denom = (xi2 * k1 + eta2 * k2 + spin2 * k3).max(1e-14 * numer);
+    if !(numer > 0.0) {
+        return (k1, k2, k3);
+    }
+    let l_crss = numer / denom;
+    let blend = |k: f64| {
+        if k > 0.0 {
+            1.0 / ((1.0 - w) / k + w * l_crss)
+        } else if w >= 1.0 {
+            1.0 / l_crss
+        } else {
+            0.0
+        }
+    };
+    (blend(k1), blend(k2), blend(k3))
+}
+
 impl CreepLaw for Fastsim {
     fn forces(&self, i: &CreepInput) -> CreepForces {
         let (a, b, n) = (i.a_m, i.b_m, i.normal_load_n);
         let c = &i.coefficients;
         // Inverse flexibilities 1/L1, 1/L2, 1/L3 (zero coefficient: no traction from it).
-        let k1 = 3.0 * c.f11_n / (8.0 * a * a * b);
-        let k2 = 3.0 * c.f22_n / (8.0 * a * a * b);
-        let k3 = 4.0 * c.f23_n_m / (PI * a * a * a * b);
+        let mut k1 = 3.0 * c.f11_n / (8.0 * a * a * b);
+        let mut k2 = 3.0 * c.f22_n / (8.0 * a * a * b);
+        let mut k3 = 4.0 * c.f23_n_m / (PI * a * a * a * b);
+        if self.layout == GridLayout::Contact {
+            (k1, k2, k3) = blended(k1, k2, k3, i);
+        }
+        // Where along its step the spin's x is taken: CONTACT a sixth of a cell toward the
+        // leading edge (its `facphi`), the strips the middle of the step.
+        let spin_offset = match self.layout {
+            GridLayout::Contact => 1.0 / 6.0,
+            GridLayout::Strips => 0.5,
+        };
         let (rx, ry, rphi) = (i.xi * k1, i.eta * k2, i.phi_per_m * k3);
         let (y0, dy) = self.strips(b);
         // Normalise the bound on the grid so that full sliding gives exactly μN.
@@ -205,7 +252,7 @@ impl CreepLaw for Fastsim {
             for k in 0..cells {
                 let xc = x0 - k as f64 * dx;
                 let step = if k == 0 { first_step } else { dx };
-                let xm = xc + 0.5 * step;
+                let xm = xc + spin_offset * step;
                 px -= rate_x * step;
                 py -= (ry + rphi * xm) * step;
                 let g = g0 * self.bound_shape((ey - (xc / a) * (xc / a)).max(0.0));
