@@ -63,7 +63,7 @@ fn polach(b: Bencher) {
     bench_law(b, &Polach::default());
 }
 
-#[divan::bench(args = [(20, 20), (48, 44)])]
+#[divan::bench(args = [(20, 20), (44, 44), (48, 44)])]
 fn fastsim_strips(b: Bencher, (nx, ny): (usize, usize)) {
     let law = Fastsim::new(nx, ny, TractionBound::Parabolic, GridLayout::Strips).unwrap();
     bench_law(b, &law);

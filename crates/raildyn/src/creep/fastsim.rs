@@ -51,13 +51,29 @@ pub enum GridLayout {
 pub const CONTACT_GRID_SCALE: f64 = 1.1;
 
 /// FASTSIM with its grid.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Fastsim {
     nx: usize,
     ny: usize,
     bound: TractionBound,
     layout: GridLayout,
+    /// `Σ shape·(dx/a)·(dy/b)` over the grid: the traction bound's integral on the unit
+    /// ellipse, which the grid alone decides (computed on first use).
+    unit_shape_sum: std::sync::OnceLock<f64>,
 }
+
+impl PartialEq for Fastsim {
+    fn eq(&self, other: &Self) -> bool {
+        (self.nx, self.ny, self.bound, self.layout)
+            == (other.nx, other.ny, other.bound, other.layout)
+    }
+}
+
+/// Most strips marched together: their recurrences are independent, so interleaving up to 32 of
+/// them (eight AVX2 vectors) hides the latency of each cell's square root and division; the
+/// strips are split into groups of near-equal size so that no short group runs alone
+/// (issue 14: 34 µs → under 4 µs at 48 × 44).
+const LANES: usize = 32;
 
 impl Default for Fastsim {
     /// 48 × 44 strips and cells, parabolic bound.
@@ -67,6 +83,7 @@ impl Default for Fastsim {
             ny: 44,
             bound: TractionBound::Parabolic,
             layout: GridLayout::Strips,
+            unit_shape_sum: std::sync::OnceLock::new(),
         }
     }
 }
@@ -93,6 +110,7 @@ impl Fastsim {
             ny,
             bound,
             layout,
+            unit_shape_sum: std::sync::OnceLock::new(),
         })
     }
 
@@ -150,6 +168,50 @@ impl Fastsim {
         }
     }
 
+    /// The bound's integral over the unit ellipse on this grid, `Σ shape·(dx/a)·(dy/b)`.
+    fn unit_shape_sum(&self) -> f64 {
+        *self.unit_shape_sum.get_or_init(|| {
+            let (y0, dy) = self.strips(1.0);
+            let mut sum = 0.0;
+            for j in 0..self.ny {
+                let y = y0 + (j as f64 + 0.5) * dy;
+                let ey = 1.0 - y * y;
+                if ey <= 0.0 {
+                    continue;
+                }
+                let (x0, _, dx, cells) = self.row(1.0, ey);
+                let mut row_sum = 0.0;
+                for k in 0..cells {
+                    let xc = x0 - k as f64 * dx;
+                    row_sum += self.bound_shape((ey - xc * xc).max(0.0));
+                }
+                sum += row_sum * dx * dy;
+            }
+            sum
+        })
+    }
+
+    /// The bound's integral on the grid of the ellipse (a, b), summed cell by cell.
+    fn shape_sum(&self, a: f64, b: f64) -> f64 {
+        let (y0, dy) = self.strips(b);
+        let mut sum = 0.0;
+        for j in 0..self.ny {
+            let y = y0 + (j as f64 + 0.5) * dy;
+            let ey = 1.0 - (y / b) * (y / b);
+            if ey <= 0.0 {
+                continue;
+            }
+            let (x0, _, dx, cells) = self.row(a, ey);
+            let mut row_sum = 0.0;
+            for k in 0..cells {
+                let xc = x0 - k as f64 * dx;
+                row_sum += self.bound_shape((ey - (xc / a) * (xc / a)).max(0.0));
+            }
+            sum += row_sum * dx * dy;
+        }
+        sum
+    }
+
     /// Strip centres and width across.
     #[inline]
     fn strips(&self, b: f64) -> (f64, f64) {
@@ -183,7 +245,7 @@ fn blended(k1: f64, k2: f64, k3: f64, i: &CreepInput) -> (f64, f64, f64) {
     let spin2 = spin * spin;
     let numer = xi2 + eta2 + spin2;
     let denom = (xi2 * k1 + eta2 * k2 + spin2 * k3).max(1e-14 * numer);
-    if !(numer > 0.0) {
+    if numer.is_nan() || numer <= 0.0 {
         return (k1, k2, k3);
     }
     let l_crss = numer / denom;
@@ -216,21 +278,283 @@ impl CreepLaw for Fastsim {
             GridLayout::Contact => 1.0 / 6.0,
             GridLayout::Strips => 0.5,
         };
-        let (rx, ry, rphi) = (i.xi * k1, i.eta * k2, i.phi_per_m * k3);
+        let rates = Rates {
+            x: i.xi * k1,
+            y: i.eta * k2,
+            phi: i.phi_per_m * k3,
+            spin_offset,
+            inv_a: 1.0 / a,
+            a,
+        };
         let (y0, dy) = self.strips(b);
+        // Normalise the bound on the grid so that full sliding gives exactly μN. The parabolic
+        // bound's integral scales with a·b exactly; the elliptic one's square root magnifies
+        // the last bit of 1 − (x/a)² − (y/b)² at the rim, so it is summed on the actual grid.
+        let shape_sum = match self.bound {
+            TractionBound::Parabolic => self.unit_shape_sum() * a * b,
+            TractionBound::Elliptic => self.shape_sum(a, b),
+        };
+        if shape_sum.is_nan() || shape_sum <= 0.0 {
+            return CreepForces::default();
+        }
+        let g0 = i.friction * n / shape_sum;
+        let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
+        let groups = self.ny.div_ceil(LANES);
+        let size = self.ny.div_ceil(groups).next_multiple_of(4).min(LANES);
+        let arch = pulp::Arch::new();
+        for j0 in (0..self.ny).step_by(size) {
+            let mut lanes = Lanes {
+                strips: size.min(self.ny - j0),
+                ..Lanes::default()
+            };
+            for l in 0..lanes.strips {
+                let y = y0 + ((j0 + l) as f64 + 0.5) * dy;
+                let ey = 1.0 - (y / b) * (y / b);
+                lanes.y[l] = y;
+                lanes.ey[l] = ey;
+                if ey > 0.0 {
+                    let (x0, first_step, dx, cells) = self.row(a, ey);
+                    lanes.x0[l] = x0;
+                    lanes.first_step[l] = first_step;
+                    lanes.dx[l] = dx;
+                    lanes.cells[l] = cells;
+                    lanes.rate_x[l] = rates.x - rates.phi * y;
+                }
+            }
+            // pulp compiles the march for the CPU's vector units (AVX2, else baseline) and
+            // picks at run time; the arithmetic is the same, lane by lane, in every case.
+            let sums = arch.dispatch(March {
+                lanes: &lanes,
+                rates: &rates,
+                g0,
+                elliptic: self.bound == TractionBound::Elliptic,
+            });
+            for (l, (&cells, &dx)) in lanes.cells.iter().zip(&lanes.dx).enumerate() {
+                if l >= lanes.strips || cells == 0 {
+                    continue;
+                }
+                let area = dx * dy;
+                fx += sums[0][l] * area;
+                fy += sums[1][l] * area;
+                mz += sums[2][l] * area;
+            }
+        }
+        CreepForces {
+            fx_n: fx,
+            fy_n: fy,
+            mz_n_m: mz,
+        }
+    }
+
+    fn name(&self) -> &'static str {
+        "fastsim"
+    }
+}
+
+/// The creepage rates of a call: `ξ/L1`, `η/L2`, `φ/L3` (per m of rolling), where along a step
+/// the spin's x is taken, 1/a and a.
+struct Rates {
+    x: f64,
+    y: f64,
+    phi: f64,
+    spin_offset: f64,
+    inv_a: f64,
+    a: f64,
+}
+
+/// [`LANES`] strips: each lane's y, `1 − (y/b)²`, leading cell centre, first step, cell length,
+/// number of cells (0: an empty strip or a padding lane) and `ξ/L1 − y·φ/L3`.
+#[derive(Default)]
+struct Lanes {
+    y: [f64; LANES],
+    ey: [f64; LANES],
+    x0: [f64; LANES],
+    first_step: [f64; LANES],
+    dx: [f64; LANES],
+    cells: [usize; LANES],
+    rate_x: [f64; LANES],
+    /// Lanes holding a strip (the first ones).
+    strips: usize,
+}
+
+/// [`march`] as a [`pulp::WithSimd`] operation, for pulp's run-time dispatch.
+struct March<'a> {
+    lanes: &'a Lanes,
+    rates: &'a Rates,
+    g0: f64,
+    elliptic: bool,
+}
+
+impl pulp::WithSimd for March<'_> {
+    type Output = [[f64; LANES]; 3];
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) -> Self::Output {
+        // Strips of equal cell counts (Kalker's layout) need no masks: a padding lane marches
+        // zeros of its own, unread.
+        let l = self.lanes;
+        let masked = l.cells[..l.strips].iter().any(|&c| c != l.cells[0]);
+        match (self.elliptic, masked) {
+            (false, false) => march::<S, false, false>(simd, l, self.rates, self.g0),
+            (false, true) => march::<S, false, true>(simd, l, self.rates, self.g0),
+            (true, false) => march::<S, true, false>(simd, l, self.rates, self.g0),
+            (true, true) => march::<S, true, true>(simd, l, self.rates, self.g0),
+        }
+    }
+}
+
+/// Marches the lanes' strips from their leading edges, cell by cell, all lanes together in
+/// vectors of `S` (eight lanes: two AVX2 vectors, or eight scalars): each lane does exactly what
+/// a strip alone would — the same operations in the same order, so the result does not depend
+/// on the vector width — and a padding lane or a finished strip takes steps of zero under an
+/// infinite bound and adds nothing. Returns Σpx, Σpy and Σ(x·py − y·px) per lane.
+#[inline(always)]
+fn march<S: pulp::Simd, const ELLIPTIC: bool, const MASKED: bool>(
+    simd: S,
+    lanes: &Lanes,
+    r: &Rates,
+    g0: f64,
+) -> [[f64; LANES]; 3] {
+    let limit: [f64; LANES] = std::array::from_fn(|l| lanes.cells[l] as f64);
+    let cells = lanes.cells.iter().copied().max().unwrap_or(0);
+    fn vectors<S: pulp::Simd>(a: &[f64; LANES]) -> &[S::f64s] {
+        S::as_simd_f64s(a).0
+    }
+    let (y, ey, x0) = (
+        vectors::<S>(&lanes.y),
+        vectors::<S>(&lanes.ey),
+        vectors::<S>(&lanes.x0),
+    );
+    let (first, dx, rate_x) = (
+        vectors::<S>(&lanes.first_step),
+        vectors::<S>(&lanes.dx),
+        vectors::<S>(&lanes.rate_x),
+    );
+    let limit = vectors::<S>(&limit);
+    let width = LANES / y.len();
+    // The vectors that hold a strip (a short last group leaves the others out).
+    let n = lanes.strips.div_ceil(width);
+    let zero = simd.splat_f64s(0.0);
+    let one = simd.splat_f64s(1.0);
+    let infinity = simd.splat_f64s(f64::INFINITY);
+    let (ry, rphi, offset, inv_a, g0v) = (
+        simd.splat_f64s(r.y),
+        simd.splat_f64s(r.phi),
+        simd.splat_f64s(r.spin_offset),
+        simd.splat_f64s(r.inv_a),
+        simd.splat_f64s(g0),
+    );
+    let a_v = simd.splat_f64s(r.a);
+    let mut px = [zero; LANES];
+    let mut py = [zero; LANES];
+    let mut sx = [zero; LANES];
+    let mut sy = [zero; LANES];
+    let mut sm = [zero; LANES];
+    for k in 0..cells {
+        let kf = simd.splat_f64s(k as f64);
+        for v in 0..n {
+            let active = simd.less_than_f64s(kf, limit[v]);
+            let xc = simd.sub_f64s(x0[v], simd.mul_f64s(kf, dx[v]));
+            let step = if k == 0 { first[v] } else { dx[v] };
+            let step = if MASKED {
+                simd.select_f64s(active, step, zero)
+            } else {
+                step
+            };
+            let xm = simd.add_f64s(xc, simd.mul_f64s(offset, step));
+            let qx = simd.sub_f64s(px[v], simd.mul_f64s(rate_x[v], step));
+            let qy = simd.sub_f64s(
+                py[v],
+                simd.mul_f64s(simd.add_f64s(ry, simd.mul_f64s(rphi, xm)), step),
+            );
+            // x/a: the elliptic bound's square root magnifies the last bit of 1 − (x/a)² at
+            // the rim, so there it is the division itself; the parabolic bound takes 1/a.
+            let xa = if ELLIPTIC {
+                simd.div_f64s(xc, a_v)
+            } else {
+                simd.mul_f64s(xc, inv_a)
+            };
+            let e = simd.max_f64s(simd.sub_f64s(ey[v], simd.mul_f64s(xa, xa)), zero);
+            let shape = if ELLIPTIC { simd.sqrt_f64s(e) } else { e };
+            let g = simd.mul_f64s(g0v, shape);
+            let g = if MASKED {
+                simd.select_f64s(active, g, infinity)
+            } else {
+                g
+            };
+            let p2 = simd.add_f64s(simd.mul_f64s(qx, qx), simd.mul_f64s(qy, qy));
+            let over = simd.greater_than_f64s(p2, simd.mul_f64s(g, g));
+            if simd.first_true_m64s(over) < width {
+                // Some lane of the vector slips: its traction back onto its bound.
+                let scale = simd.select_f64s(over, simd.div_f64s(g, simd.sqrt_f64s(p2)), one);
+                px[v] = simd.mul_f64s(qx, scale);
+                py[v] = simd.mul_f64s(qy, scale);
+            } else {
+                px[v] = qx;
+                py[v] = qy;
+            }
+            // A finished strip adds zeros (its traction stays as it ended).
+            let (tx, ty) = if MASKED {
+                (
+                    simd.select_f64s(active, px[v], zero),
+                    simd.select_f64s(active, py[v], zero),
+                )
+            } else {
+                (px[v], py[v])
+            };
+            sx[v] = simd.add_f64s(sx[v], tx);
+            sy[v] = simd.add_f64s(sy[v], ty);
+            let moment = simd.sub_f64s(simd.mul_f64s(xc, ty), simd.mul_f64s(y[v], tx));
+            sm[v] = simd.add_f64s(sm[v], moment);
+        }
+    }
+    let mut out = [[0.0f64; LANES]; 3];
+    for (o, acc) in out.iter_mut().zip([&sx, &sy, &sm]) {
+        let (head, _) = S::as_mut_simd_f64s(o);
+        head[..n].copy_from_slice(&acc[..n]);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::creep::{CreepCoefficients, kalker_coefficients};
+    use proptest::prelude::*;
+
+    /// The scalar march as it was before the strips were marched in vectors (issue 14 item 4),
+    /// kept as the reference the vectorised one must reproduce.
+    fn reference(law: &Fastsim, i: &CreepInput) -> CreepForces {
+        let (a, b, n) = (i.a_m, i.b_m, i.normal_load_n);
+        let c = &i.coefficients;
+        // Inverse flexibilities 1/L1, 1/L2, 1/L3 (zero coefficient: no traction from it).
+        let mut k1 = 3.0 * c.f11_n / (8.0 * a * a * b);
+        let mut k2 = 3.0 * c.f22_n / (8.0 * a * a * b);
+        let mut k3 = 4.0 * c.f23_n_m / (PI * a * a * a * b);
+        if law.layout == GridLayout::Contact {
+            (k1, k2, k3) = blended(k1, k2, k3, i);
+        }
+        // Where along its step the spin's x is taken: CONTACT a sixth of a cell toward the
+        // leading edge (its `facphi`), the strips the middle of the step.
+        let spin_offset = match law.layout {
+            GridLayout::Contact => 1.0 / 6.0,
+            GridLayout::Strips => 0.5,
+        };
+        let (rx, ry, rphi) = (i.xi * k1, i.eta * k2, i.phi_per_m * k3);
+        let (y0, dy) = law.strips(b);
         // Normalise the bound on the grid so that full sliding gives exactly μN.
         let mut shape_sum = 0.0;
-        for j in 0..self.ny {
+        for j in 0..law.ny {
             let y = y0 + (j as f64 + 0.5) * dy;
             let ey = 1.0 - (y / b) * (y / b);
             if ey <= 0.0 {
                 continue;
             }
-            let (x0, _, dx, cells) = self.row(a, ey);
+            let (x0, _, dx, cells) = law.row(a, ey);
             let mut row_sum = 0.0;
             for k in 0..cells {
                 let xc = x0 - k as f64 * dx;
-                row_sum += self.bound_shape((ey - (xc / a) * (xc / a)).max(0.0));
+                row_sum += law.bound_shape((ey - (xc / a) * (xc / a)).max(0.0));
             }
             shape_sum += row_sum * dx * dy;
         }
@@ -239,13 +563,13 @@ impl CreepLaw for Fastsim {
         }
         let g0 = i.friction * n / shape_sum;
         let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
-        for j in 0..self.ny {
+        for j in 0..law.ny {
             let y = y0 + (j as f64 + 0.5) * dy;
             let ey = 1.0 - (y / b) * (y / b);
             if ey <= 0.0 {
                 continue;
             }
-            let (x0, first_step, dx, cells) = self.row(a, ey);
+            let (x0, first_step, dx, cells) = law.row(a, ey);
             let rate_x = rx - rphi * y;
             let (mut px, mut py) = (0.0f64, 0.0f64);
             let (mut sx, mut sy, mut sm) = (0.0, 0.0, 0.0);
@@ -255,7 +579,7 @@ impl CreepLaw for Fastsim {
                 let xm = xc + spin_offset * step;
                 px -= rate_x * step;
                 py -= (ry + rphi * xm) * step;
-                let g = g0 * self.bound_shape((ey - (xc / a) * (xc / a)).max(0.0));
+                let g = g0 * law.bound_shape((ey - (xc / a) * (xc / a)).max(0.0));
                 let p2 = px * px + py * py;
                 if p2 > g * g {
                     let scale = g / p2.sqrt();
@@ -278,7 +602,41 @@ impl CreepLaw for Fastsim {
         }
     }
 
-    fn name(&self) -> &'static str {
-        "fastsim"
+    fn input(xi: f64, eta: f64, phi: f64, a: f64, b: f64, mu: f64) -> CreepInput {
+        let k = kalker_coefficients(a / b, 0.28).unwrap();
+        CreepInput {
+            xi,
+            eta,
+            phi_per_m: phi,
+            normal_load_n: 80e3,
+            a_m: a,
+            b_m: b,
+            friction: mu,
+            coefficients: CreepCoefficients::from_kalker(a, b, 82e9, &k).unwrap(),
+            speed_m_s: 30.0,
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+        /// Issue 14 item 4: the vectorised march gives the scalar one's forces to 1e-12 of the
+        /// saturation force μN, every layout, bound and grid, adhesion to full slip.
+        #[test]
+        fn the_vectorised_march_is_the_scalar_one(
+            xi in -5e-3f64..5e-3, eta in -5e-3f64..5e-3, phi in -2.0f64..2.0,
+            a in 2e-3f64..12e-3, ratio in 0.2f64..5.0, mu in 0.1f64..0.6,
+            nx in 1usize..60, ny in 1usize..70,
+            elliptic in any::<bool>(), contact in any::<bool>(),
+        ) {
+            let i = input(xi, eta, phi, a, a / ratio, mu);
+            let bound = if elliptic { TractionBound::Elliptic } else { TractionBound::Parabolic };
+            let layout = if contact { GridLayout::Contact } else { GridLayout::Strips };
+            let law = Fastsim::new(nx, ny, bound, layout).unwrap();
+            let (got, want) = (law.forces(&i), reference(&law, &i));
+            let scale = mu * 80e3;
+            prop_assert!((got.fx_n - want.fx_n).abs() <= 1e-12 * scale, "{got:?} {want:?}");
+            prop_assert!((got.fy_n - want.fy_n).abs() <= 1e-12 * scale, "{got:?} {want:?}");
+            prop_assert!((got.mz_n_m - want.mz_n_m).abs() <= 1e-12 * scale * a, "{got:?} {want:?}");
+        }
     }
 }
