@@ -3,7 +3,7 @@
 
 use super::{load_config, read_text};
 use crate::UsageError;
-use crate::output::{Format, Table, emit};
+use crate::output::{Format, Num, Table, emit};
 use raildyn::contact::conicity::{ConicityMethod, DeltaR};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -49,36 +49,6 @@ struct Report {
     not_covered_m: Vec<f64>,
 }
 
-fn parse_table(text: &str, name: &str, scale: f64) -> anyhow::Result<DeltaR> {
-    let mut pts = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let l = line.trim();
-        if l.is_empty() || l.starts_with('#') {
-            continue;
-        }
-        let cols: Vec<&str> = l
-            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
-            .filter(|c| !c.is_empty())
-            .collect();
-        let nums: Option<Vec<f64>> = cols.iter().take(2).map(|c| c.parse::<f64>().ok()).collect();
-        match nums {
-            Some(v) if v.len() == 2 => {
-                if !(v[0].is_finite() && v[1].is_finite()) {
-                    return Err(UsageError(format!("{name}:{}: not a finite number", i + 1)).into());
-                }
-                pts.push((v[0] * scale, v[1] * scale));
-            }
-            _ if pts.is_empty() => {} // a header
-            _ => {
-                return Err(
-                    UsageError(format!("{name}:{}: expected two numbers y, Δr", i + 1)).into(),
-                );
-            }
-        }
-    }
-    DeltaR::new(&pts).map_err(|e| UsageError(format!("{name}: {e}")).into())
-}
-
 /// Runs the command.
 pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Result<()> {
     let method = match args.method.as_str() {
@@ -119,7 +89,11 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         Some(path) => {
             let scale = if args.units == "m" { 1.0 } else { 1e-3 };
             let name = path.display().to_string();
-            (parse_table(&read_text(path)?, &name, scale)?, name)
+            (
+                DeltaR::parse(&read_text(path)?, scale)
+                    .map_err(|e| UsageError(raildyn::text_file::located(path, &e)))?,
+                name,
+            )
         }
         None => {
             let cfg = load_config(config, sets)?;
@@ -154,8 +128,9 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
             let mut s = String::from("amplitude_m,equivalent_conicity\n");
             for r in &report.rows {
                 s.push_str(&format!(
-                    "{:e},{:e}\n",
-                    r.amplitude_m, r.equivalent_conicity
+                    "{},{}\n",
+                    Num(r.amplitude_m),
+                    Num(r.equivalent_conicity)
                 ));
             }
             s

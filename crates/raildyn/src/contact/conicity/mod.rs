@@ -159,6 +159,45 @@ impl DeltaR {
         Ok(d)
     }
 
+    /// A Δr table from text: two columns `y, Δr` (comma, semicolon or whitespace; a header line
+    /// and `#` comments allowed) in units of `metres_per_unit` (1e-3 for mm). Errors start
+    /// `line N:` where a line is at fault.
+    pub fn parse(text: &str, metres_per_unit: f64) -> Result<Self, String> {
+        let mut pts = Vec::new();
+        for (i, line) in text.lines().enumerate() {
+            let l = line.trim();
+            if l.is_empty() || l.starts_with('#') {
+                continue;
+            }
+            let cols: Vec<&str> = l
+                .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+                .filter(|c| !c.is_empty())
+                .collect();
+            let nums: Option<Vec<f64>> =
+                cols.iter().take(2).map(|c| c.parse::<f64>().ok()).collect();
+            match nums {
+                Some(v) if v.len() == 2 => {
+                    let (y, dr) = (v[0] * metres_per_unit, v[1] * metres_per_unit);
+                    if !(y.is_finite() && dr.is_finite()) {
+                        return Err(format!("line {}: not a finite number", i + 1));
+                    }
+                    if y.abs() > 1.0 || dr.abs() > 1.0 {
+                        return Err(format!(
+                            "line {}: ({}, {}) lies beyond ±1 m: not a Δr table in these units",
+                            i + 1,
+                            crate::invalid::number(v[0]),
+                            crate::invalid::number(v[1])
+                        ));
+                    }
+                    pts.push((y, dr));
+                }
+                _ if pts.is_empty() => {} // a header
+                _ => return Err(format!("line {}: expected two numbers y, Δr", i + 1)),
+            }
+        }
+        Self::new(&pts).map_err(|e| e.to_string())
+    }
+
     /// The centre `y_c`, m: where Δr rises through zero nearest y = 0 (0 for a symmetric
     /// wheelset); the motion and its amplitude are about it.
     pub fn centre_m(&self) -> f64 {
