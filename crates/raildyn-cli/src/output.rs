@@ -15,6 +15,25 @@ pub enum Format {
     Csv,
 }
 
+/// A number as CSV writes it: the shortest decimal that reads back to the same `f64` (`0.4498`,
+/// `1e-300`), zero as `0` whatever its sign, and nothing for a missing (non-finite) value.
+#[derive(Debug, Clone, Copy)]
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        if x == 0.0 {
+            f.write_str("0")
+        } else {
+            match serde_json::Number::from_f64(x) {
+                Some(n) => write!(f, "{n}"),
+                None => Ok(()),
+            }
+        }
+    }
+}
+
 /// Writes `text` to `path` atomically (a temporary file in the same folder, then a rename), or
 /// to stdout when `path` is `None`.
 pub fn emit(text: &str, path: Option<&Path>) -> anyhow::Result<()> {
@@ -170,7 +189,7 @@ impl Table {
 
 #[cfg(test)]
 mod tests {
-    use super::Table;
+    use super::{Num, Table};
 
     #[test]
     fn negative_zero_cells_lose_their_sign() {
@@ -178,5 +197,16 @@ mod tests {
         t.row(vec!["-0.0000".into(), "-0.0001".into(), "-".into()]);
         let r = t.render();
         assert!(!r.contains("-0.0000") && r.contains("-0.0001"), "{r}");
+    }
+
+    #[test]
+    fn csv_numbers_are_the_shortest_that_read_back() {
+        assert_eq!(Num(0.4498).to_string(), "0.4498");
+        assert_eq!(Num(-0.0).to_string(), "0");
+        assert_eq!(Num(1e-300).to_string(), "1e-300");
+        assert_eq!(Num(f64::NAN).to_string(), "");
+        for x in [0.1 + 0.2, 1.0 / 3.0, -2.5e-7, 123456789.0, 6.02e23] {
+            assert_eq!(Num(x).to_string().parse::<f64>().unwrap(), x);
+        }
     }
 }

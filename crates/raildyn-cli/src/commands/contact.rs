@@ -2,7 +2,7 @@
 
 use super::load_config;
 use crate::UsageError;
-use crate::output::{Format, Table, emit};
+use crate::output::{Format, Num, Table, emit};
 use raildyn::config::{Config, ContactModel};
 use raildyn::contact::profile_wheelset::ContactTable;
 use raildyn::contact::{
@@ -231,12 +231,12 @@ fn profile_csv(cfg: &Config, ys: &[f64]) -> anyhow::Result<String> {
     for &y in ys {
         let r = ws.row(y).ok_or_else(|| none(y))?;
         let mut cells = vec![
-            format!("{y:e}"),
-            format!("{:e}", r.roll_rad),
-            format!("{:e}", r.centre_height_m - z0),
+            format!("{}", Num(y)),
+            format!("{}", Num(r.roll_rad)),
+            format!("{}", Num(r.centre_height_m - z0)),
             format!(
-                "{:e}",
-                r.left.contact.rolling_radius_m - r.right.contact.rolling_radius_m
+                "{}",
+                Num(r.left.contact.rolling_radius_m - r.right.contact.rolling_radius_m)
             ),
         ];
         for w in [&r.left, &r.right] {
@@ -259,7 +259,7 @@ fn profile_csv(cfg: &Config, ys: &[f64]) -> anyhow::Result<String> {
                 k.wheel_lateral_per_m,
                 k.rail_lateral_per_m,
             ] {
-                cells.push(format!("{v:e}"));
+                cells.push(Num(v).to_string());
             }
             cells.push(if w.two_point { "1" } else { "0" }.into());
         }
@@ -291,7 +291,7 @@ right_rolling_radius_m,right_contact_angle_rad,right_lateral_position_m,right_lo
             q.lateral_position_m,
             q.longitudinal_position_m,
         ];
-        let line: Vec<String> = cells.iter().map(|v| format!("{v:e}")).collect();
+        let line: Vec<String> = cells.iter().map(|v| Num(*v).to_string()).collect();
         s.push_str(&line.join(","));
         s.push('\n');
     }

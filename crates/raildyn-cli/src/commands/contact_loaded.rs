@@ -4,7 +4,7 @@
 
 use super::contact::Args;
 use crate::UsageError;
-use crate::output::{Format, Table, emit};
+use crate::output::{Format, Num, Table, emit};
 use raildyn::analysis::loaded_contact::{self, LoadCase, LoadedContact, LoadedContactError};
 use raildyn::config::Config;
 use raildyn::model::Model;
@@ -112,27 +112,27 @@ force_on_rail_x_n,force_on_rail_y_n,force_on_rail_z_n\n",
         for (i, p) in w.patches.iter().enumerate() {
             let [a, b] = p.semi_axes_m.unwrap_or([f64::NAN; 2]);
             s.push_str(&format!(
-                "{},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 w.side,
                 i + 1,
-                p.wheel_position_m,
-                p.rail_position_m,
-                p.contact_angle_rad,
-                p.rolling_radius_m,
-                p.interpenetration_m,
-                p.width_m,
-                a,
-                b,
-                p.normal_force_n,
-                p.creepage[0],
-                p.creepage[1],
-                p.creepage[2],
-                p.creep_forces.fx_n,
-                p.creep_forces.fy_n,
-                p.creep_forces.mz_n_m,
-                p.force_on_rail_n.x,
-                p.force_on_rail_n.y,
-                p.force_on_rail_n.z,
+                Num(p.wheel_position_m),
+                Num(p.rail_position_m),
+                Num(p.contact_angle_rad),
+                Num(p.rolling_radius_m),
+                Num(p.interpenetration_m),
+                Num(p.width_m),
+                Num(a),
+                Num(b),
+                Num(p.normal_force_n),
+                Num(p.creepage[0]),
+                Num(p.creepage[1]),
+                Num(p.creepage[2]),
+                Num(p.creep_forces.fx_n),
+                Num(p.creep_forces.fy_n),
+                Num(p.creep_forces.mz_n_m),
+                Num(p.force_on_rail_n.x),
+                Num(p.force_on_rail_n.y),
+                Num(p.force_on_rail_n.z)
             ));
         }
     }

@@ -2,7 +2,7 @@
 
 use super::load_config;
 use crate::UsageError;
-use crate::output::{Format, Table, emit};
+use crate::output::{Format, Num, Table, emit};
 use raildyn::config::{Config, CreepLawName};
 use raildyn::creep::{CreepError, CreepForces, CreepInput, CreepLaw};
 use raildyn::creep::{GridLayout, TractionBound};
@@ -375,14 +375,14 @@ fn csv(r: &Report, base: [f64; 3]) -> String {
     let limit = r.friction_coefficient * r.normal_load_n;
     for p in points(r, base) {
         s.push_str(&format!(
-            "{:e},{:e},{:e},{:e},{:e},{:e},{:e}\n",
-            p.xi,
-            p.eta,
-            p.phi_per_m,
-            p.fx_n,
-            p.fy_n,
-            p.mz_n_m,
-            p.fx_n.hypot(p.fy_n) / limit
+            "{},{},{},{},{},{},{}\n",
+            Num(p.xi),
+            Num(p.eta),
+            Num(p.phi_per_m),
+            Num(p.fx_n),
+            Num(p.fy_n),
+            Num(p.mz_n_m),
+            Num(p.fx_n.hypot(p.fy_n) / limit)
         ));
     }
     s

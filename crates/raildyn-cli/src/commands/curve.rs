@@ -2,7 +2,7 @@
 
 use super::load_config;
 use crate::UsageError;
-use crate::output::{Format, Table, emit};
+use crate::output::{Format, Num, Table, emit};
 use raildyn::analysis::curving;
 use raildyn::analysis::{CurvingError, CurvingResult};
 use raildyn::model::Model;
@@ -66,30 +66,47 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
 fn csv(r: &CurvingResult) -> String {
     let mut s = String::from(
         "wheelset,wheel,lateral_m,lateral_rel_pure_rolling_outward_m,yaw_rad,angle_of_attack_rad,flange_contact,\
-xi,eta,phi_per_m,fx_n,fy_n,mz_n_m,normal_force_n,lateral_force_n,vertical_force_n,y_over_q,t_gamma_n\n",
+xi,eta,phi_per_m,fx_n,fy_n,mz_n_m,normal_force_n,lateral_force_n,vertical_force_n,y_over_q,t_gamma_n,\
+bogie_lateral_m,bogie_yaw_rad,car_body_lateral_rel_bogie_m,pure_rolling_offset_m,equivalent_conicity,\
+uncompensated_acceleration_m_s2,cant_m,converged,iterations,residual\n",
+    );
+    // The case's own quantities, the same on every row (as in the JSON, once).
+    let case = format!(
+        ",{},{},{},{},{},{},{},{},{},{}",
+        Num(r.bogie.lateral_m),
+        Num(r.bogie.yaw_rad),
+        r.car_body_lateral_rel_bogie_m
+            .map_or(String::new(), |v| Num(v).to_string()),
+        Num(r.pure_rolling_offset_m),
+        Num(r.equivalent_conicity),
+        Num(r.uncompensated_acceleration_m_s2),
+        Num(r.cant_m),
+        r.converged,
+        r.iterations,
+        Num(r.residual),
     );
     for (i, w) in r.wheelsets.iter().enumerate() {
         for wh in &w.wheels {
             s.push_str(&format!(
-                "{},{},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}{case}\n",
                 if i == 0 { "leading" } else { "trailing" },
                 wh.side,
-                w.lateral_m,
-                w.lateral_rel_pure_rolling_outward_m,
-                w.yaw_rad,
-                w.angle_of_attack_rad,
+                Num(w.lateral_m),
+                Num(w.lateral_rel_pure_rolling_outward_m),
+                Num(w.yaw_rad),
+                Num(w.angle_of_attack_rad),
                 w.flange_contact,
-                wh.creepage.xi,
-                wh.creepage.eta,
-                wh.creepage.phi_per_m,
-                wh.creep_forces.fx_n,
-                wh.creep_forces.fy_n,
-                wh.creep_forces.mz_n_m,
-                wh.normal_force_n,
-                wh.lateral_force_n,
-                wh.vertical_force_n,
-                wh.y_over_q,
-                wh.t_gamma_n,
+                Num(wh.creepage.xi),
+                Num(wh.creepage.eta),
+                Num(wh.creepage.phi_per_m),
+                Num(wh.creep_forces.fx_n),
+                Num(wh.creep_forces.fy_n),
+                Num(wh.creep_forces.mz_n_m),
+                Num(wh.normal_force_n),
+                Num(wh.lateral_force_n),
+                Num(wh.vertical_force_n),
+                Num(wh.y_over_q),
+                Num(wh.t_gamma_n)
             ));
         }
     }

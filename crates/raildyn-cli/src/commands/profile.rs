@@ -2,7 +2,7 @@
 
 use super::read_text;
 use crate::UsageError;
-use crate::output::{Format, Table, emit};
+use crate::output::{Format, Num, Table, emit};
 use crate::plot::{Chart, svg};
 use raildyn::profile::{Profile, track};
 use raildyn::study::figure::Series;
@@ -127,7 +127,13 @@ pub fn run(cmd: &Command) -> anyhow::Result<()> {
         Format::Csv => {
             let mut s = String::from("y_m,z_m,slope,curvature_per_m\n");
             for r in &rows {
-                s.push_str(&format!("{:e},{:e},{:e},{:e}\n", r.0, r.1, r.2, r.3));
+                s.push_str(&format!(
+                    "{},{},{},{}\n",
+                    Num(r.0),
+                    Num(r.1),
+                    Num(r.2),
+                    Num(r.3)
+                ));
             }
             s
         }

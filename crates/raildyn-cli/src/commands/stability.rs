@@ -2,7 +2,7 @@
 
 use super::load_config;
 use crate::UsageError;
-use crate::output::{Format, Table, emit};
+use crate::output::{Format, Num, Table, emit};
 use raildyn::analysis::stability::{CriticalSpeed, Mode, StabilityError};
 use raildyn::model::Model;
 use raildyn::vehicle::StabilityModel;
@@ -116,7 +116,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         let mut s = String::from("speed_m_s,re,im\n");
         for (v, ev) in locus {
             for (re, im) in ev {
-                s.push_str(&format!("{v:e},{re:e},{im:e}\n"));
+                s.push_str(&format!("{},{},{}\n", Num(v), Num(re), Num(im)));
             }
         }
         return emit(&s, args.out.as_deref());
@@ -157,11 +157,34 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     let text = match args.format {
         Format::Json => serde_json::to_string_pretty(&report)? + "\n",
         Format::Csv => {
-            let mut s = String::from("re,im,frequency_hz,damping_ratio\n");
+            // One row per mode; the verdict's fields, the same on every row, first.
+            let mut s = String::from(
+                "model,critical_speed_m_s,hunting_frequency_hz,instability,stable_throughout,\
+unstable_from_start,speed_min_m_s,speed_max_m_s,speed_m_s,re,im,frequency_hz,damping_ratio\n",
+            );
+            let opt = |v: Option<f64>| v.map_or(String::new(), |x| Num(x).to_string());
+            let case = format!(
+                "{},{},{},{},{},{},{},{},{}",
+                report.model,
+                opt(report.critical_speed_m_s),
+                opt(report.hunting_frequency_hz),
+                report.instability.map_or("", |i| match i {
+                    raildyn::analysis::stability::Instability::Hunting => "hunting",
+                    raildyn::analysis::stability::Instability::Divergence => "divergence",
+                }),
+                report.stable_throughout,
+                report.unstable_from_start,
+                Num(report.speed_min_m_s),
+                Num(report.speed_max_m_s),
+                Num(report.speed_m_s),
+            );
             for m in &report.modes {
                 s.push_str(&format!(
-                    "{:e},{:e},{:e},{:e}\n",
-                    m.re, m.im, m.frequency_hz, m.damping_ratio
+                    "{case},{},{},{},{}\n",
+                    Num(m.re),
+                    Num(m.im),
+                    Num(m.frequency_hz),
+                    Num(m.damping_ratio)
                 ));
             }
             s

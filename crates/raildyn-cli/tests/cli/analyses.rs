@@ -126,3 +126,56 @@ fn stability_root_locus_and_errors() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 34);
 }
+
+#[test]
+fn csv_carries_the_json_data_in_shortest_numbers() {
+    // Issue 15 item 5: the stability CSV has the critical speed and the hunting frequency, the
+    // curve CSV the bogie, the car body and the convergence; numbers read back exactly, and no
+    // negative zero.
+    let csv_rows = |args: &[&str]| -> Vec<std::collections::HashMap<String, String>> {
+        let o = raildyn(&[args, &["--format", "csv"]].concat());
+        let text = stdout(&o);
+        let mut lines = text.lines();
+        let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+        lines
+            .map(|l| {
+                header
+                    .iter()
+                    .cloned()
+                    .zip(l.split(',').map(String::from))
+                    .collect()
+            })
+            .collect()
+    };
+    let json = |args: &[&str]| -> serde_json::Value {
+        serde_json::from_str(&stdout(&raildyn(&[args, &["--format", "json"]].concat()))).unwrap()
+    };
+    let (s, j) = (csv_rows(&["stability"]), json(&["stability"]));
+    // serde_json's reader may land one ulp off the printed digits (no float_roundtrip).
+    let same = |a: f64, b: f64| (a - b).abs() <= 4e-16 * a.abs().max(b.abs());
+    for key in ["critical_speed_m_s", "hunting_frequency_hz"] {
+        let v: f64 = s[0][key].parse().unwrap();
+        assert!(same(v, j[key].as_f64().unwrap()), "{key}");
+    }
+    assert_eq!(s[0]["instability"], "hunting");
+    let (c, j) = (csv_rows(&["curve"]), json(&["curve"]));
+    assert_eq!(c.len(), 4);
+    for (key, want) in [
+        ("bogie_lateral_m", &j["bogie"]["lateral_m"]),
+        ("bogie_yaw_rad", &j["bogie"]["yaw_rad"]),
+        (
+            "car_body_lateral_rel_bogie_m",
+            &j["car_body_lateral_rel_bogie_m"],
+        ),
+        ("residual", &j["residual"]),
+    ] {
+        let v: f64 = c[0][key].parse().unwrap();
+        assert!(same(v, want.as_f64().unwrap()), "{key}: {v} {want}");
+    }
+    assert_eq!(c[0]["iterations"], j["iterations"].to_string());
+    for row in s.iter().chain(&c) {
+        for v in row.values() {
+            assert!(v != "-0" && !v.starts_with("-0e"), "{v}");
+        }
+    }
+}

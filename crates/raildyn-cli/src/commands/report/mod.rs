@@ -7,6 +7,7 @@ mod markdown;
 
 use super::load_config;
 use crate::UsageError;
+use crate::output::Num;
 use crate::plot::{png, svg};
 use raildyn::study::figure::Figure;
 use raildyn::study::report::{PaperStudy, StudyError, grouped, paper_study};
@@ -35,7 +36,7 @@ fn long_csv(f: &Figure) -> String {
     let mut s = format!("series,{}\n", f.columns);
     for ser in &f.series {
         for (x, y) in &ser.points {
-            let _ = writeln!(s, "{},{x:e},{y:e}", ser.label);
+            let _ = writeln!(s, "{},{},{}", ser.label, Num(*x), Num(*y));
         }
     }
     s
