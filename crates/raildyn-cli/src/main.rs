@@ -6,6 +6,7 @@
 mod commands;
 mod output;
 mod plot;
+mod stamp;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;

@@ -10,6 +10,12 @@ use std::path::Path;
 pub use raildyn::study::figure::Figure as Chart;
 
 const SIZE: (u32, u32) = (860, 480);
+/// Font sizes as plotters takes them; its SVG writes 1/1.24 of them as px, so the tick labels
+/// and the legend come out at 12.5 px and the axis titles at 13.7 px at the figure's 860 px.
+const TICK_FONT: f64 = 15.5;
+const AXIS_FONT: f64 = 17.0;
+const TITLE_FONT: f64 = 21.0;
+const LEGEND_FONT: f64 = 15.5;
 const COLOURS: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
@@ -82,25 +88,60 @@ where
 {
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(root)
-        .caption(&c.title, ("sans-serif", 17))
+        .caption(&c.title, ("sans-serif", TITLE_FONT))
         .margin(12)
         .margin_right(36)
-        .x_label_area_size(42)
-        .y_label_area_size(64)
+        .x_label_area_size(50)
+        .y_label_area_size(76)
         .build_cartesian_2d(x, y.0..y.1)?;
     chart
         .configure_mesh()
         .x_desc(&c.x_label)
         .y_desc(&c.y_label)
-        .label_style(("sans-serif", 12))
+        .label_style(("sans-serif", TICK_FONT))
+        .axis_desc_style(("sans-serif", AXIS_FONT))
         .x_label_formatter(&|v: &f64| short(*v))
         .y_label_formatter(&|v: &f64| short(*v))
         .light_line_style(RGBColor(235, 235, 235))
+        // A log axis's minor lines crowd into a grey band below each decade: none there.
+        .x_max_light_lines(if c.log_x { 0 } else { 10 })
         .draw()?;
-    let solid = c.series.iter().filter(|s| !s.dashed).count().max(1);
+    // Dashed and marker series take the colours of the solid lines, in order.
+    let solid = c
+        .series
+        .iter()
+        .filter(|s| !s.dashed && !s.markers)
+        .count()
+        .max(1);
+    let mut marker_rows = 0;
+    let mut marker_legend = false;
     for (k, s) in c.series.iter().enumerate() {
-        let colour = COLOURS[if s.dashed { k % solid } else { k } % COLOURS.len()];
+        let colour = COLOURS[if s.dashed || s.markers { k % solid } else { k } % COLOURS.len()];
         let style = colour.stroke_width(2);
+        if s.markers {
+            let pts: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .collect();
+            if pts.is_empty() {
+                continue;
+            }
+            // Each series' crosses a row of their own below the point (pixels, not data).
+            let dy = 9 * marker_rows;
+            marker_rows += 1;
+            let anno = chart.draw_series(
+                pts.into_iter()
+                    .map(|p| EmptyElement::at(p) + Cross::new((0, dy), 5, style)),
+            )?;
+            if !marker_legend {
+                marker_legend = true;
+                anno.label("× unstable at any speed (in the curve's colour)")
+                    .legend(move |(x, y)| Cross::new((x + 8, y), 5, BLACK.stroke_width(2)));
+            }
+            continue;
+        }
         let mut segments: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
         for p in &s.points {
             if p.0.is_finite() && p.1.is_finite() && (!c.log_x || p.0 > 0.0) {
@@ -160,7 +201,7 @@ where
         })
         .background_style(WHITE.mix(0.85))
         .border_style(RGBColor(180, 180, 180))
-        .label_font(("sans-serif", 11))
+        .label_font(("sans-serif", LEGEND_FONT))
         .draw()?;
     root.present()
 }

@@ -101,7 +101,12 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
                 raildyn::model::contact_geometry(&cfg).map_err(|e| UsageError(e.to_string()))?;
             let (y_max, step) = raildyn::contact::conicity::GEOMETRY_RANGE_M;
             let t = DeltaR::of_geometry(g.as_ref(), y_max, step).map_err(UsageError)?;
-            (t, format!("contact model {}", g.name()))
+            let roll = if cfg.contact.model == raildyn::config::ContactModel::Profiles {
+                ", Δr with the wheelset's roll (EN 15302 takes it without: `raildyn report` shows both)"
+            } else {
+                ""
+            };
+            (t, format!("contact model {}{roll}", g.name()))
         }
     };
     let mut rows = Vec::new();

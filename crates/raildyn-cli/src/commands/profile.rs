@@ -106,6 +106,7 @@ pub fn run(cmd: &Command) -> anyhow::Result<()> {
                 label: args.source.clone(),
                 points: p.points().map(|(y, z)| (y * 1e3, z * 1e3)).collect(),
                 dashed: false,
+                markers: false,
             }],
         };
         let text = svg(&chart).map_err(|e| anyhow::anyhow!(e))?;

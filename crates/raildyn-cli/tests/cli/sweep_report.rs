@@ -168,15 +168,22 @@ fn report_writes_every_file_with_consistent_verdicts() {
         ("fig7", 6 * 31),
         ("fig8", 6 * 31),
         ("fig9", 2 * 6 * 29),
-        ("fig10", 5 * 61),
-        ("fig11", 5 * 61),
-        ("locus", 2 * 40),
+        // The real part and the frequency, each with the critical speed's line (two points).
+        ("locus", 40 + 2),
+        ("locus_frequency", 40 + 2),
         ("profiles", 2 * 201),
     ] {
         assert!(dir.join(format!("{fig}.svg")).exists(), "{fig}.svg");
         let png = std::fs::read(dir.join(format!("{fig}.png"))).unwrap();
         assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{fig}.png is a PNG");
         assert_eq!(rows(&format!("{fig}.csv")), n, "{fig}");
+    }
+    // Figures 10 and 11 have their 5 × 61 points and a cross for each β where a conicity is unstable at
+    // any speed (a gap in its curve).
+    for fig in ["fig10", "fig11"] {
+        let text = std::fs::read_to_string(dir.join(format!("{fig}.csv"))).unwrap();
+        assert!(rows(&format!("{fig}.csv")) > 5 * 61, "{fig}");
+        assert!(text.contains("unstable at any speed"), "{fig}");
     }
     assert_eq!(rows("table1.csv"), 5);
     // The measured-profile section: tan γe at 3 mm for the three inclinations, with numbers.
@@ -187,13 +194,33 @@ fn report_writes_every_file_with_consistent_verdicts() {
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert!(html.starts_with("<!DOCTYPE html>"));
     html_is_balanced(&html).unwrap();
-    // Only local files that exist are referenced.
+    // Only local files that exist and sections that exist are referenced.
     for part in html.split("href=\"").skip(1) {
         let target = &part[..part.find('"').unwrap()];
-        assert!(
-            dir.join(target).exists(),
-            "index.html links to missing {target}"
-        );
+        match target.strip_prefix('#') {
+            Some(id) => assert!(
+                html.contains(&format!("id=\"{id}\"")),
+                "no section {target}"
+            ),
+            None => assert!(
+                dir.join(target).exists(),
+                "index.html links to missing {target}"
+            ),
+        }
+    }
+    // What an engineer attaching it to a review needs: a viewport, the stamp, a table of
+    // contents with every section.
+    assert!(html.contains("name=\"viewport\""));
+    assert!(html.contains("class=\"stamp\">raildyn ") && html.contains(", configuration "));
+    assert!(md.contains("(commit "));
+    let sections = html.matches("<h2 id=").count();
+    assert!(sections >= 15 && html.matches("<li><a href=\"#").count() == sections);
+    // A partly confirmed claim has its own colour.
+    assert!(html.contains("class=\"partial\">holds for α12 only"));
+    // Figure text at least 12 px.
+    for size in html.split("font-size=\"").skip(1) {
+        let px: f64 = size[..size.find('"').unwrap()].parse().unwrap();
+        assert!(px >= 12.0, "font-size {px}");
     }
     // The verdicts are those the curving and stability tests assert (tests/curving.rs,
     // tests/stability.rs).

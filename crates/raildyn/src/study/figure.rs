@@ -12,6 +12,9 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Dashed line (a second quantity in the colours of the first).
     pub dashed: bool,
+    /// Points drawn as crosses, not joined (a mark at each point: where a curve has no value,
+    /// say).
+    pub markers: bool,
 }
 
 /// A line chart.

@@ -136,11 +136,13 @@ pub fn profile_section(cfg: &Config) -> Result<ProfileSection, StudyError> {
                 label: "left wheel".into(),
                 points: left,
                 dashed: false,
+                markers: false,
             },
             Series {
                 label: "right wheel".into(),
                 points: right,
                 dashed: true,
+                markers: false,
             },
         ],
         jumps,

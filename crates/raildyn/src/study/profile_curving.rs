@@ -93,6 +93,7 @@ fn inclination(
                 label: format!("{w} {label} {name}"),
                 points: results.iter().map(|(r, res)| (*r, f(res)[i])).collect(),
                 dashed: i == 1,
+                markers: false,
             })
             .collect()
     };
@@ -113,6 +114,7 @@ fn inclination(
             })
             .collect(),
         dashed: false,
+        markers: false,
     });
     let attack = series("", &|r| {
         r.wheelsets.each_ref().map(|w| w.angle_of_attack_rad * 1e3)
@@ -191,6 +193,7 @@ pub fn profile_curving(cfg: &Config) -> Result<ProfileCurving, StudyError> {
         label: label.into(),
         points: radii().iter().map(|&r| (r, v)).collect(),
         dashed: true,
+        markers: false,
     };
     let [y, attack, mut yq, mut sumy] = sets;
     yq.push(line("Nadal limit, 70° flank", nadal_limit));

@@ -239,34 +239,54 @@ fn curving_series(fig: &CurvingFigure, pick: &[Quantity], scale: f64) -> Vec<Ser
                 label: format!("{name} β={:.0}°", s.beta_deg),
                 points: s.points.iter().map(|p| (p.x, f(p) * scale)).collect(),
                 dashed: k > 0,
+                markers: false,
             });
         }
     }
     out
 }
 
-/// The critical speed per β of each conicity at one load (0 where unstable at any speed).
+/// The critical speed per β of each conicity at one load: a gap where the wheelset is unstable at
+/// any speed, marked by crosses on the β axis — a marker series after the lines, one per
+/// conicity in the same order (so in its colour), the first labelled.
 fn vc_series(curves: &[StabilityCurve], load: f64) -> Vec<Series> {
-    curves
-        .iter()
-        .filter(|c| c.load_kg == load)
-        .map(|c| Series {
+    let mut lines = Vec::new();
+    let mut marks = Vec::new();
+    for c in curves.iter().filter(|c| c.load_kg == load) {
+        let mut unstable = Vec::new();
+        let points = c
+            .points
+            .iter()
+            .map(|p| {
+                let v = match p.critical {
+                    Some(cs) if cs.unstable_from_start => {
+                        unstable.push((p.beta_rad, 0.0));
+                        f64::NAN
+                    }
+                    Some(cs) => cs.critical_speed_m_s.unwrap_or(f64::NAN),
+                    None => f64::NAN,
+                };
+                (p.beta_rad, v)
+            })
+            .collect();
+        lines.push(Series {
             dashed: false,
+            markers: false,
             label: format!("γe={}", c.equivalent_conicity),
-            points: c
-                .points
-                .iter()
-                .map(|p| {
-                    let v = match p.critical {
-                        Some(cs) if cs.unstable_from_start => 0.0,
-                        Some(cs) => cs.critical_speed_m_s.unwrap_or(f64::NAN),
-                        None => f64::NAN,
-                    };
-                    (p.beta_rad, v)
-                })
-                .collect(),
-        })
-        .collect()
+            points,
+        });
+        marks.push(Series {
+            label: format!("γe={}: unstable at any speed", c.equivalent_conicity),
+            points: unstable,
+            dashed: false,
+            markers: true,
+        });
+    }
+    if marks.iter().all(|m| m.points.is_empty()) {
+        return lines;
+    }
+    lines.extend(marks);
+    lines
 }
 
 fn figure(
@@ -354,8 +374,12 @@ fn curving_figures(figs: &[CurvingFigure]) -> Vec<Figure> {
     ]
 }
 
-/// The free wheelset's least-damped eigenvalue and its frequency over 1–60 m/s.
-fn locus_figure(free: &crate::vehicle::linear::LinearSystem) -> Result<Figure, StudyError> {
+/// The free wheelset's least-damped eigenvalue over 1–60 m/s: its real part (1/s) and, in a
+/// figure of its own, its frequency (Hz), the critical speed marked in both.
+fn locus_figures(
+    free: &crate::vehicle::linear::LinearSystem,
+    critical_m_s: Option<f64>,
+) -> Result<[Figure; 2], StudyError> {
     let speeds: Vec<f64> = (0..40).map(|i| 1.0 * 60f64.powf(i as f64 / 39.0)).collect();
     let locus = free.root_locus(&speeds)?;
     let lead: Vec<(f64, f64)> = locus.iter().map(|(v, ev)| (*v, ev[0].0)).collect();
@@ -363,27 +387,50 @@ fn locus_figure(free: &crate::vehicle::linear::LinearSystem) -> Result<Figure, S
         .iter()
         .map(|(v, ev)| (*v, ev[0].1.abs() / (2.0 * std::f64::consts::PI)))
         .collect();
-    let series = vec![
-        Series {
-            label: "Re λ".into(),
-            points: lead,
-            dashed: false,
-        },
-        Series {
-            label: "f [Hz]".into(),
-            points: freq,
-            dashed: false,
-        },
-    ];
-    Ok(figure(
-        "locus",
-        "Free wheelset: least-damped eigenvalue versus V".into(),
-        "V [m/s]",
-        "Re λ [1/s] / f [Hz]",
-        true,
-        series,
-        "speed_m_s,value",
-    ))
+    let line = |label: &str, points| Series {
+        label: label.into(),
+        points,
+        dashed: false,
+        markers: false,
+    };
+    // The critical speed as a vertical dashed line over the curve's range.
+    let mark = |pts: &[(f64, f64)]| -> Option<Series> {
+        let v = critical_m_s?;
+        let lo = pts.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+        let hi = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        Some(Series {
+            label: format!("Vc = {v:.2} m/s"),
+            points: vec![(v, lo), (v, hi)],
+            dashed: true,
+            markers: false,
+        })
+    };
+    let re_series: Vec<Series> = std::iter::once(line("Re λ", lead.clone()))
+        .chain(mark(&lead))
+        .collect();
+    let f_series: Vec<Series> = std::iter::once(line("f", freq.clone()))
+        .chain(mark(&freq))
+        .collect();
+    Ok([
+        figure(
+            "locus",
+            "Free wheelset: real part of the least-damped eigenvalue versus V".into(),
+            "V [m/s]",
+            "Re λ [1/s]",
+            true,
+            re_series,
+            "speed_m_s,re_per_s",
+        ),
+        figure(
+            "locus_frequency",
+            "Free wheelset: frequency of the least-damped eigenvalue versus V".into(),
+            "V [m/s]",
+            "f [Hz]",
+            true,
+            f_series,
+            "speed_m_s,frequency_hz",
+        ),
+    ])
 }
 
 /// The paper's study on `cfg`: Figures 5–9 (curving), 10–11 and Table 1 (the free wheelset's
@@ -408,7 +455,7 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
     let mut figures = curving_figures(&curving);
     figures.push(figure(
         "fig10",
-        "Figure 10: free wheelset Vc versus β (W = 0; 0 = unstable at any speed)".into(),
+        "Figure 10: free wheelset Vc versus β (W = 0; × on the axis: unstable at any speed)".into(),
         "β [rad]",
         "Vc [m/s]",
         false,
@@ -427,7 +474,7 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
         vc_series(&curves, load),
         "beta_rad,critical_speed_m_s",
     ));
-    figures.push(locus_figure(&free)?);
+    figures.extend(locus_figures(&free, free_vc.critical_speed_m_s)?);
     figures.push(figure(
         "profiles",
         "S1002 on 60E1 at 1:40 with roll: contact angle versus y".into(),
@@ -479,9 +526,24 @@ mod tests {
             fig11.title,
             "Figure 11: free wheelset Vc versus β (W = 10 000 kg)"
         );
-        // Figures 5–11 (7 also as displacements), the root locus, the profiles' contact angle,
-        // curving on profiles (4).
-        assert_eq!(s.figures.len(), 14);
+        // Figures 5–11 (7 also as displacements), the root locus (real part, frequency), the
+        // profiles' contact angle, curving on profiles (4).
+        assert_eq!(s.figures.len(), 15);
+        // Where the wheelset is unstable at any speed Figure 10 has a gap, marked on the axis.
+        let fig10 = s.figures.iter().find(|f| f.id == "fig10").unwrap();
+        assert!(
+            fig10
+                .series
+                .iter()
+                .any(|f| f.markers && !f.points.is_empty())
+        );
+        assert!(
+            fig10
+                .series
+                .iter()
+                .filter(|f| !f.markers)
+                .all(|f| f.points.iter().all(|p| p.1 != 0.0))
+        );
         assert_eq!(s.profile_curving.law, "polach");
         assert!(
             s.profile_curving

@@ -5,7 +5,7 @@ use raildyn::study::report::PaperStudy;
 use std::fmt::Write as _;
 
 fn profiles(s: &mut String, study: &PaperStudy) {
-    s.push_str("\n## Measured profiles\n\nS1002 on 60E1. Without roll (EN 15302): Δr by 0.1 mm, tan γe by Annex B integration. With roll: the contact table's harmonic linearisation at 3 mm and the bogie's critical speed on it.\n\n| rail inclination | tan γe at 3 mm | flange contact from y | γe harmonic 3 mm, with roll | bogie critical speed |\n|---|---|---|---|---|\n");
+    s.push_str("\n## Measured profiles\n\nS1002 on 60E1. Without roll (EN 15302): Δr by 0.1 mm, tan γe by Annex B integration. With roll: the contact table's harmonic linearisation at 3 mm and the bogie's critical speed on it.\n\n| rail inclination | tan γe at 3 mm, no roll (EN 15302 Annex B) | flange contact from y | γe at 3 mm with roll (harmonic linearisation of the table) | bogie critical speed |\n|---|---|---|---|---|\n");
     for r in &study.profiles.rows {
         let _ = writeln!(s, "| {} |", profile_cells(r).join(" | "));
     }
@@ -17,10 +17,10 @@ fn profiles(s: &mut String, study: &PaperStudy) {
     );
 }
 
-/// The page.
-pub fn page(study: &PaperStudy) -> String {
-    let mut s = String::from(
-        "# raildyn: the paper's study recomputed\n\n## The paper's claims\n\n| Figure | Claim | Verdict | raildyn |\n|---|---|---|---|\n",
+/// The page; `stamp` what made it.
+pub fn page(study: &PaperStudy, stamp: &str) -> String {
+    let mut s = format!(
+        "# raildyn: the paper's study recomputed\n\n{stamp}\n\n## The paper's claims\n\n| Figure | Claim | Verdict | raildyn |\n|---|---|---|---|\n",
     );
     for v in &study.verdicts {
         let _ = writeln!(

@@ -167,8 +167,13 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     write_tables(dir, &study)?;
     let params = toml::to_string(&cfg)?;
     let elapsed = start.elapsed().as_secs_f64();
-    write_file(dir, "index.html", &html::page(&study, &svgs, &params))?;
-    write_file(dir, "report.md", &markdown::page(&study))?;
+    let stamp = crate::stamp::line(&params);
+    write_file(
+        dir,
+        "index.html",
+        &html::page(&study, &svgs, &params, &stamp),
+    )?;
+    write_file(dir, "report.md", &markdown::page(&study, &stamp))?;
 
     // Summary.
     let mut out = String::new();
@@ -197,6 +202,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         dir.display(),
         elapsed
     );
+    let _ = writeln!(out, "  {stamp}");
     print!("{out}");
     Ok(())
 }
