@@ -38,6 +38,7 @@ fn temp_dir(name: &str) -> PathBuf {
 
 mod analyses;
 mod basics;
+mod browser;
 mod profiles;
 mod robustness;
 mod sweep_report;

@@ -39,18 +39,49 @@ fn holds_clear(all: bool, clear: bool) -> &'static str {
 
 /// Where the flange touches along a series, in words (empty: nowhere).
 fn on_flange(pts: &[CurvingPoint], name: &str) -> String {
-    let xs: Vec<String> = pts
+    let xs: Vec<f64> = pts
         .iter()
         .filter(|p| p.flange_contact)
-        .map(|p| format!("{}", p.x))
+        .map(|p| p.x)
         .collect();
-    if xs.is_empty() {
-        String::new()
+    let at = match xs.as_slice() {
+        [] => return String::new(),
+        [one] => format!("{name} = {}", sig(*one)),
+        few if few.len() <= 4 => format!(
+            "{name} = {}",
+            few.iter().map(|x| sig(*x)).collect::<Vec<_>>().join(", ")
+        ),
+        many => format!(
+            "{} values of {name} from {} to {}",
+            many.len(),
+            sig(many[0]),
+            sig(many[many.len() - 1])
+        ),
+    };
+    format!(
+        "; in flange contact at {at} (the flange, at the clearance, holds the wheelset there: docs/model.md §12.8)"
+    )
+}
+
+/// `x` to four significant digits, in exponent form from 1e5.
+fn sig(x: f64) -> String {
+    if x != 0.0 && (x.abs() >= 1e5 || x.abs() < 1e-3) {
+        let s = format!("{x:.3e}");
+        match s.split_once('e') {
+            Some((m, e)) => format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.')),
+            None => s,
+        }
     } else {
-        format!(
-            "; in flange contact at {name} = {} (the flange, at the clearance, holds the wheelset there: docs/model.md §12.8)",
-            xs.join(", ")
-        )
+        let s = format!(
+            "{:.*}",
+            4usize.saturating_sub(x.abs().log10().floor().max(0.0) as usize + 1),
+            x
+        );
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
     }
 }
 
