@@ -180,10 +180,7 @@ pub fn solve(
             .spin_rad_s
             .map_or(0.0, |w| w * r0_m / case.speed_m_s - 1.0),
     };
-    let motion = Motion {
-        speed_m_s: case.speed_m_s,
-        curvature_per_m: 0.0,
-    };
+    let motion = Motion::steady(case.speed_m_s, 0.0);
     let mut scratch = ElasticScratch::default();
     let mut wheel = |j: usize| -> Result<LoadedWheel, LoadedContactError> {
         let (sigma, side) = if j == 0 {

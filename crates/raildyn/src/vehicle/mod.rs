@@ -2,6 +2,7 @@
 //! their linear systems, the effects switches and the track the analyses run on.
 
 pub mod bogie;
+pub mod dynamics;
 pub mod effects;
 pub mod linear;
 pub mod systems;

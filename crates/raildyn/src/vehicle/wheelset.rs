@@ -215,13 +215,30 @@ pub struct WheelsetState {
     pub normal_n: [f64; 2],
 }
 
-/// Speed and curvature.
+/// Speed and curvature, and the wheelset's own velocities in the track frame (zero in steady
+/// motion; the time-domain equations set them).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Motion {
     /// `V`, m/s.
     pub speed_m_s: f64,
     /// `1/Rc`, 1/m (0 on straight track; positive for a left-hand curve).
     pub curvature_per_m: f64,
+    /// The centre's lateral and vertical velocities `(ẏ, ż)`, m/s.
+    pub centre_velocity_m_s: [f64; 2],
+    /// The body's roll and yaw rates `(ψ̇, α̇)`, rad/s.
+    pub body_rates_rad_s: [f64; 2],
+}
+
+impl Motion {
+    /// Steady motion at `V` on a track of curvature `1/Rc`: no velocity of the wheelset's own.
+    pub fn steady(speed_m_s: f64, curvature_per_m: f64) -> Self {
+        Self {
+            speed_m_s,
+            curvature_per_m,
+            centre_velocity_m_s: [0.0; 2],
+            body_rates_rad_s: [0.0; 2],
+        }
+    }
 }
 
 /// One wheel's contact state and forces.
@@ -364,6 +381,9 @@ pub(super) struct Kinematics {
     y: f64,
     sp: f64,
     cp: f64,
+    /// The centre's own velocity `(0, ẏ, ż)` and the body's own angular velocity `(ψ̇, 0, α̇)`.
+    centre_velocity: [f64; 3],
+    body_rate: [f64; 3],
 }
 
 impl Kinematics {
@@ -381,15 +401,24 @@ impl Kinematics {
         let (sp, cp) = roll.sin_cos();
         let axle = [-sa * cp, ca * cp, sp];
         let omega = v / r0 * (1.0 + spin_perturbation);
+        let [vy, vz] = motion.centre_velocity_m_s;
+        let [roll_rate, yaw_rate] = motion.body_rates_rad_s;
+        let body_rate = [roll_rate, 0.0, yaw_rate];
         Self {
             v,
             kc,
             axle,
             omega,
-            spin_vec: [omega * axle[0], omega * axle[1], omega * axle[2] + v * kc],
+            spin_vec: [
+                omega * axle[0] + roll_rate,
+                omega * axle[1],
+                omega * axle[2] + v * kc + yaw_rate,
+            ],
             y,
             sp,
             cp,
+            centre_velocity: [0.0, vy, vz],
+            body_rate,
         }
     }
 }
@@ -417,10 +446,13 @@ pub(super) fn point_forces(
     ];
     let py = k.y + d[1];
     let rot = cross(k.axle, d);
+    // The wheelset's own motion (zero in steady motion): its centre's velocity and the body's
+    // roll and yaw rates carry the contact point.
+    let own = cross(k.body_rate, d);
     let slip = [
-        k.v * (1.0 - py * k.kc) + k.omega * rot[0],
-        k.v * d[0] * k.kc + k.omega * rot[1],
-        k.omega * rot[2],
+        k.v * (1.0 - py * k.kc) + k.omega * rot[0] + own[0],
+        k.v * d[0] * k.kc + k.omega * rot[1] + k.centre_velocity[1] + own[1],
+        k.omega * rot[2] + k.centre_velocity[2] + own[2],
     ];
     let phi = if effects.spin_creep {
         dot(k.spin_vec, n) / k.v

@@ -215,10 +215,7 @@ fn solve_direct(
         .into());
     }
     let sign = case.radius_m.signum();
-    let motion = Motion {
-        speed_m_s: case.speed_m_s,
-        curvature_per_m: 1.0 / case.radius_m,
-    };
+    let motion = Motion::steady(case.speed_m_s, 1.0 / case.radius_m);
     let gamma = model
         .equivalent_conicity()
         .map_err(|source| CurvingError::Geometry {

@@ -1,0 +1,227 @@
+//! A wheelset in motion on straight track: the generalised forces of its equations of motion
+//! without their linearisation (the first floor of the time domain, issue 13).
+//!
+//! Coordinates `q = (y, α)`, roll `ψ(y, α)` and centre height `z(y, α)` tied to them by the
+//! contact geometry (docs/model.md §6.1, here at any `(y, α)`, not only at the centre). With
+//! `Γ_q = ∂ψ/∂q` and `z_q = ∂z/∂q` (central differences of the geometry), Lagrange's equations
+//! read `M(q)·q̈ = Q(q, q̇)` with
+//!
+//! - `M = diag(m + Ix·Γ_y², Iz + Ix·Γ_α²)`;
+//! - the creep forces and spin moments as generalised forces through the contact points'
+//!   velocities (virtual power): `Q_q = Σ_j F_j·∂v_j/∂q̇ + M_j·n_j·∂ω/∂q̇`, with
+//!   `∂v/∂ẏ = ŷ + z_y·ẑ + Γ_y·x̂ × d`, `∂v/∂α̇ = z_α·ẑ + ẑ × d + Γ_α·x̂ × d`, `∂ω/∂ẏ = Γ_y·x̂`,
+//!   `∂ω/∂α̇ = ẑ + Γ_α·x̂` (`d` the contact point from the wheelset centre); the creepages from
+//!   the same velocities (`Motion` with the wheelset's own velocities);
+//! - the tread's normal forces are constraint forces (they do no work along the geometry's
+//!   constraint) and set only the creep laws' load; the load `W·g` does work `−W·g·dz`
+//!   (`Q_q −= W·g·z_q`) — the gravitational stiffness, as in the linear model; an analytic
+//!   flange's normal force is elastic (Hertz at its approach) and does work;
+//! - the spin's gyroscopic moments (`H = Iy·Ω·ŷ_w`, `Ω = V/r0`): `Q_α −= Iy·Ω·ψ̇` and, the roll
+//!   equation's `Iy·Ω·α̇` carried by the tied roll, `Q_q += Γ_q·Iy·Ω·α̇`.
+//!
+//! Linearised at the centre this is the linear model of [`super::linear`] (the test
+//! `the_generalised_forces_linearise_to_the_linear_model` compares the Jacobians).
+
+use super::Effects;
+use super::linear::WheelsetInertia;
+use super::wheelset::{
+    ContactCache, CreepModel, Motion, WheelsetError, WheelsetForces, WheelsetState, wheelset_forces,
+};
+use crate::contact::flange::FlangeContact;
+use crate::contact::{ContactError, ContactGeometry, WheelContact};
+
+/// Errors of a wheelset's equations of motion.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum DynamicsError {
+    /// The contact geometry has no contact at the wheelset's position.
+    #[error("contact geometry: {0}")]
+    Geometry(#[from] ContactError),
+    /// The contact forces failed.
+    #[error(transparent)]
+    Forces(#[from] WheelsetError),
+}
+
+/// A wheelset's position and velocity on straight track.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelsetMotion {
+    /// `y`, lateral displacement, m.
+    pub y_m: f64,
+    /// `α`, yaw, rad.
+    pub yaw_rad: f64,
+    /// `ẏ`, m/s.
+    pub y_velocity_m_s: f64,
+    /// `α̇`, rad/s.
+    pub yaw_rate_rad_s: f64,
+}
+
+/// The wheelset's equations of motion at one state: `M·q̈ = Q`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelsetEquations {
+    /// `(M_yy, M_αα)`, kg and kg·m².
+    pub mass: [f64; 2],
+    /// `(Q_y, Q_α)`, N and N·m.
+    pub force: [f64; 2],
+    /// The contact forces they come from.
+    pub contact: WheelsetForces,
+}
+
+/// What a wheelset's equations take besides its state.
+#[derive(Clone, Copy)]
+pub struct WheelsetModel<'a> {
+    /// The contact geometry.
+    pub geometry: &'a dyn ContactGeometry,
+    /// Masses, inertias and load.
+    pub inertia: WheelsetInertia,
+    /// `r0`, m.
+    pub rolling_radius_m: f64,
+    /// The creep law and its coefficients.
+    pub creep: &'a CreepModel,
+    /// Which effects.
+    pub effects: Effects,
+    /// The analytic models' flange, if any.
+    pub flange: Option<&'a FlangeContact>,
+}
+
+/// Step of the central differences of roll and height: 1 µm and 1 µrad.
+const STEP: f64 = 1e-6;
+
+/// The contact point of wheel `sigma` from the wheelset centre, rolled by `roll` (as
+/// `wheelset::point_forces` places it).
+fn contact_point(sigma: f64, w: &WheelContact, roll: f64) -> [f64; 3] {
+    let (sp, cp) = roll.sin_cos();
+    let e = sigma * w.lateral_position_m;
+    [
+        w.longitudinal_position_m,
+        e * cp + w.rolling_radius_m * sp,
+        e * sp - w.rolling_radius_m * cp,
+    ]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+impl WheelsetModel<'_> {
+    /// The equations of motion at `m`, speed `V` (m/s); `caches` keep each wheel's ellipse and
+    /// coefficients between calls.
+    pub fn equations(
+        &self,
+        m: &WheelsetMotion,
+        speed_m_s: f64,
+        caches: &mut [Option<ContactCache>; 2],
+    ) -> Result<WheelsetEquations, DynamicsError> {
+        let g = self.geometry;
+        let (y, a) = (m.y_m, m.yaw_rad);
+        let c = g.evaluate(y, a)?;
+        let (yp, ym) = (g.evaluate(y + STEP, a)?, g.evaluate(y - STEP, a)?);
+        let (ap, am) = (g.evaluate(y, a + STEP)?, g.evaluate(y, a - STEP)?);
+        let diff = |p: f64, q: f64| (p - q) / (2.0 * STEP);
+        let (roll_y, roll_a) = (
+            diff(yp.roll_rad, ym.roll_rad),
+            diff(ap.roll_rad, am.roll_rad),
+        );
+        let (z_y, z_a) = (
+            diff(yp.centre_height_m, ym.centre_height_m),
+            diff(ap.centre_height_m, am.centre_height_m),
+        );
+        let (vy, rate) = (m.y_velocity_m_s, m.yaw_rate_rad_s);
+        let roll_rate = roll_y * vy + roll_a * rate;
+        let motion = Motion {
+            centre_velocity_m_s: [vy, z_y * vy + z_a * rate],
+            body_rates_rad_s: [roll_rate, rate],
+            ..Motion::steady(speed_m_s, 0.0)
+        };
+        let load = self.inertia.load_n;
+        let state = WheelsetState {
+            y_m: y,
+            yaw_rad: a,
+            spin_perturbation: 0.0,
+            normal_n: normal_loads(&c, load),
+        };
+        let contact = wheelset_forces(
+            &c,
+            &state,
+            &motion,
+            self.rolling_radius_m,
+            self.creep,
+            self.effects,
+            self.flange,
+            caches,
+        )?;
+        let mut q = [0.0; 2];
+        for (j, wheel) in contact.wheels.iter().enumerate() {
+            let sigma = if j == 0 { 1.0 } else { -1.0 };
+            for (k, p) in wheel.iter().enumerate() {
+                let d = contact_point(sigma, &p.contact, c.roll_rad);
+                let xd = [0.0, -d[2], d[1]];
+                let dv_dy = [roll_y * xd[0], 1.0 + roll_y * xd[1], z_y + roll_y * xd[2]];
+                let zd = [-d[1], d[0], 0.0];
+                let dv_da = [
+                    zd[0] + roll_a * xd[0],
+                    zd[1] + roll_a * xd[1],
+                    z_a + roll_a * xd[2],
+                ];
+                // The tread's point: its creep force only (the normal force is the constraint's);
+                // a flange point (after the tread's): its whole, elastic, normal force.
+                let (sd, cd) = p.contact.contact_angle_rad.sin_cos();
+                let n = [0.0, -sigma * sd, cd];
+                let force = if k == 0 {
+                    let t = [0.0, cd, sigma * sd];
+                    let cf = &p.creep_forces;
+                    [cf.fx_n, cf.fy_n * t[1], cf.fy_n * t[2]]
+                } else {
+                    p.force_n
+                };
+                // Without spin creep the linear model drops every f23 term, the spin moment of
+                // the lateral creepage (f23·η) with them.
+                let spin = if self.effects.spin_creep {
+                    p.creep_forces.mz_n_m
+                } else {
+                    0.0
+                };
+                q[0] += dot(force, dv_dy) + spin * n[0] * roll_y;
+                q[1] += dot(force, dv_da) + spin * (n[0] * roll_a + n[2]);
+            }
+        }
+        let w = &self.inertia;
+        if self.effects.gravitational_stiffness {
+            q[0] -= load * z_y;
+            q[1] -= load * z_a;
+        }
+        if self.effects.gyroscopic {
+            let h = w.spin_inertia_kg_m2 * speed_m_s / self.rolling_radius_m;
+            q[0] += roll_y * h * rate;
+            q[1] += roll_a * h * rate - h * roll_rate;
+        }
+        Ok(WheelsetEquations {
+            mass: [
+                w.mass_kg + w.roll_inertia_kg_m2 * roll_y * roll_y,
+                w.yaw_inertia_kg_m2 + w.roll_inertia_kg_m2 * roll_a * roll_a,
+            ],
+            force: q,
+            contact,
+        })
+    }
+}
+
+/// The tread's normal loads `[N_left, N_right]` that carry `load` N vertically and balance in
+/// roll about the wheelset centre (creep forces aside); half each where the two contacts cannot
+/// share it (a degenerate geometry).
+fn normal_loads(c: &crate::contact::WheelsetContact, load: f64) -> [f64; 2] {
+    let mut rows = [[0.0; 2]; 2];
+    for (j, w) in [&c.left, &c.right].into_iter().enumerate() {
+        let sigma = if j == 0 { 1.0 } else { -1.0 };
+        let (sd, cd) = w.contact_angle_rad.sin_cos();
+        let n = [0.0, -sigma * sd, cd];
+        let d = contact_point(sigma, w, c.roll_rad);
+        rows[0][j] = n[2];
+        rows[1][j] = d[1] * n[2] - d[2] * n[1];
+    }
+    let det = rows[0][0] * rows[1][1] - rows[0][1] * rows[1][0];
+    if det.abs() <= 1e-12 * (rows[0][0].abs() + rows[0][1].abs()).max(1e-300) {
+        return [0.5 * load; 2];
+    }
+    // [n_zL n_zR; m_L m_R]·N = [load, 0].
+    [load * rows[1][1] / det, -load * rows[1][0] / det]
+}
