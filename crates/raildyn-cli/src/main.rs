@@ -59,6 +59,9 @@ enum Command {
     /// Equivalent conicity versus amplitude (EN 15302 Annex B, or Annex C) from a Δr table or the
     /// configured contact geometry.
     Conicity(commands::conicity::Args),
+    /// Nonlinear time-domain simulation on straight track from an initial lateral offset: the
+    /// free or restrained wheelset (time series as CSV or JSON, a summary of growth or decay).
+    Simulate(commands::simulate::Args),
     /// Wheel and rail profiles: show points, slope and curvature, or draw them.
     #[command(subcommand)]
     Profile(commands::profile::Command),
@@ -148,6 +151,7 @@ fn main() -> ExitCode {
         Command::Stability(args) => commands::stability::run(&cli.config, &cli.sets, args),
         Command::Sweep(args) => commands::sweep::run(&cli.config, &cli.sets, args),
         Command::Conicity(args) => commands::conicity::run(&cli.config, &cli.sets, args),
+        Command::Simulate(args) => commands::simulate::run(&cli.config, &cli.sets, args),
         Command::Profile(cmd) => commands::profile::run(cmd),
         Command::Config(cmd) => commands::config::run(&cli.config, &cli.sets, cmd),
     };

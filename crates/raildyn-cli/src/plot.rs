@@ -170,6 +170,20 @@ where
         }
     }
     // Legend in the upper corner that the curves leave free.
+    let corner = legend_corner(c, y);
+    chart
+        .configure_series_labels()
+        .position(corner)
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(180, 180, 180))
+        .label_font(("sans-serif", LEGEND_FONT))
+        .draw()?;
+    root.present()
+}
+
+/// The upper corner the curves leave free for the legend: the right one unless a curve runs
+/// through its upper right part.
+fn legend_corner(c: &Chart, y: (f64, f64)) -> SeriesLabelPosition {
     let (x0, x1) = (
         c.series
             .iter()
@@ -192,18 +206,11 @@ where
         };
         fx > 0.6 && (p.1 - y.0) / (y.1 - y.0) > 0.55
     });
-    chart
-        .configure_series_labels()
-        .position(if right_busy {
-            SeriesLabelPosition::UpperLeft
-        } else {
-            SeriesLabelPosition::UpperRight
-        })
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(180, 180, 180))
-        .label_font(("sans-serif", LEGEND_FONT))
-        .draw()?;
-    root.present()
+    if right_busy {
+        SeriesLabelPosition::UpperLeft
+    } else {
+        SeriesLabelPosition::UpperRight
+    }
 }
 
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, c: &Chart) -> DrawResult<DB> {

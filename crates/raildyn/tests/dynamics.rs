@@ -136,3 +136,139 @@ fn the_generalised_forces_linearise_to_the_linear_model() {
         }
     }
 }
+
+/// Peaks of y (parabola through each local maximum of the samples): (time, value).
+fn peaks(h: &raildyn::analysis::simulation::WheelsetHistory) -> Vec<(f64, f64)> {
+    let s = &h.samples;
+    let mut out = Vec::new();
+    for i in 1..s.len() - 1 {
+        let (a, b, c) = (s[i - 1].lateral_m, s[i].lateral_m, s[i + 1].lateral_m);
+        if b > a && b >= c && b > 0.0 {
+            let dt = s[i].time_s - s[i - 1].time_s;
+            let denom = a - 2.0 * b + c;
+            let off = if denom != 0.0 {
+                0.5 * (a - c) / denom
+            } else {
+                0.0
+            };
+            out.push((s[i].time_s + off * dt, b - 0.25 * (a - c) * off));
+        }
+    }
+    out
+}
+
+/// σ (envelope rate, 1/s) and ω (rad/s) of a run from 0.1 mm at `speed`, from its peaks after
+/// the first second, and the least damped eigenvalue of the linear model at the same speed.
+fn rate_and_frequency(model: &Model, speed: f64, duration_s: f64) -> ((f64, f64), (f64, f64)) {
+    use raildyn::analysis::simulation::{WheelsetRun, simulate_wheelset};
+    use raildyn::numerics::ode::OdeOptions;
+    use raildyn::vehicle::StabilityModel;
+    let run = WheelsetRun {
+        speed_m_s: speed,
+        duration_s,
+        initial_lateral_m: 1e-4,
+        output_step_s: 1e-3,
+        options: OdeOptions {
+            rtol: 1e-8,
+            atol: 1e-12,
+            ..OdeOptions::default()
+        },
+    };
+    let h = simulate_wheelset(model, &run).unwrap();
+    let p: Vec<(f64, f64)> = peaks(&h).into_iter().filter(|p| p.0 > 1.0).collect();
+    assert!(p.len() >= 4, "{speed}: {} peaks", p.len());
+    let n = p.len() - 1;
+    let sigma = (p[n].1 / p[0].1).ln() / (p[n].0 - p[0].0);
+    let omega = std::f64::consts::TAU * n as f64 / (p[n].0 - p[0].0);
+    let system = model
+        .stability_system(StabilityModel::FreeWheelset)
+        .unwrap();
+    let eig = system.leading_eigenvalue(speed).unwrap();
+    println!(
+        "V = {speed}: simulated σ = {sigma:.5} 1/s, ω = {omega:.4} rad/s; eigenvalue {:.5} ± {:.4}i ({} steps, {} evaluations)",
+        eig.0, eig.1, h.statistics.steps, h.statistics.evaluations
+    );
+    ((sigma, omega), eig)
+}
+
+#[test]
+fn a_small_disturbance_grows_or_decays_as_the_least_damped_eigenvalue_says() {
+    // Issue 13's linear limit: from 0.1 mm on the paper's wheelset (two arcs, γe = 0.2, Hertz
+    // coefficients, gravitational stiffness and gyroscopics), the envelope's rate σ and the
+    // frequency ω of the simulated motion against the least damped eigenvalue of the linear
+    // model (`raildyn stability`) at the same speed, within 2 %. Without spin creep (the
+    // pre-stress below absent) they agree to 3e-5 (measured σ −0.74512 against −0.74514 1/s at
+    // 12 m/s).
+    let model = Model::new(config_defaults(&["effects.spin_creep=false"])).unwrap();
+    for speed in [12.0, 22.0] {
+        let ((sigma, omega), (re, im)) = rate_and_frequency(&model, speed, 6.0);
+        assert!(
+            (sigma - re).abs() <= 0.02 * re.abs(),
+            "{speed}: σ {sigma} vs {re}"
+        );
+        assert!(
+            (omega - im).abs() <= 0.02 * im,
+            "{speed}: ω {omega} vs {im}"
+        );
+    }
+    // With spin creep the frequencies still agree, but the nonlinear model's yaw stiffness
+    // carries the static spin forces' pre-stress that the linear model neglects (the Jacobian
+    // test above): its hunting sets in earlier. Measured (raildyn's own output, docs/model.md
+    // §6.1.1): σ −0.0501 against −0.0688 1/s at 12 m/s, +0.1094 against +0.0751 at 22 m/s.
+    let model = Model::new(Config::default()).unwrap();
+    for speed in [12.0, 22.0] {
+        let ((sigma, omega), (re, im)) = rate_and_frequency(&model, speed, 6.0);
+        assert!(
+            (omega - im).abs() <= 0.02 * im,
+            "{speed}: ω {omega} vs {im}"
+        );
+        assert!(
+            sigma.signum() == re.signum() && sigma > re,
+            "{speed}: σ {sigma} vs {re}"
+        );
+    }
+}
+
+fn config_defaults(extra: &[&str]) -> Config {
+    let sets: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
+    raildyn::config::load(None, &sets).unwrap()
+}
+
+#[test]
+fn the_kinematic_wavelength_is_klingels() {
+    // Klingel (wheelset-dynamics.md): at low speed a wheelset of conicity γe oscillates with
+    // the wavelength 2π·√(r0·e0/γe), whatever the creep forces, within 1 %. The paper's two arcs
+    // (γe = 0.2, δ'0 = 0.025 rad) with the textbook creep (f11 = f22 = 10 MN, no spin, gravity or
+    // gyroscopic effects) at 5 m/s: measured 8.224 m, 0.8 % above (the arcs' roll). (On the conical model, whose contact angle is the cone's
+    // 0.197 rad, the nonlinear contact kinematics carry cos δ factors that the textbook
+    // creepages leave out, and the wavelength comes out 2 % short: docs/model.md §6.1.1.)
+    let mut sets = vec![];
+    sets.extend_from_slice(&common::TEXTBOOK_CREEP);
+    let model = Model::new(config_defaults(&sets)).unwrap();
+    let ((_, omega), _) = rate_and_frequency(&model, 5.0, 20.0);
+    let wavelength = std::f64::consts::TAU * 5.0 / omega;
+    let klingel = std::f64::consts::TAU * (0.45f64 * 0.75 / 0.2).sqrt();
+    println!("wavelength {wavelength:.4} m, Klingel {klingel:.4} m");
+    assert!(
+        (wavelength - klingel).abs() <= 0.01 * klingel,
+        "{wavelength} vs {klingel}"
+    );
+}
+
+#[test]
+fn a_run_is_the_same_twice() {
+    use raildyn::analysis::simulation::{WheelsetRun, simulate_wheelset};
+    let model = Model::new(Config::default()).unwrap();
+    let run = WheelsetRun {
+        speed_m_s: 20.0,
+        duration_s: 1.0,
+        initial_lateral_m: 1e-3,
+        output_step_s: 1e-2,
+        options: Default::default(),
+    };
+    let (a, b) = (
+        simulate_wheelset(&model, &run).unwrap(),
+        simulate_wheelset(&model, &run).unwrap(),
+    );
+    assert_eq!(a, b);
+}

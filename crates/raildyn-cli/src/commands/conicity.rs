@@ -127,8 +127,13 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         rows,
         not_covered_m: missing,
     };
-    let text = match args.format {
-        Format::Json => serde_json::to_string_pretty(&report)? + "\n",
+    emit(&render(&report, args.format)?, args.out.as_deref())
+}
+
+/// The report in `format`.
+fn render(report: &Report, format: Format) -> anyhow::Result<String> {
+    Ok(match format {
+        Format::Json => serde_json::to_string_pretty(report)? + "\n",
         Format::Csv => {
             let mut s = String::from("amplitude_m,equivalent_conicity\n");
             for r in &report.rows {
@@ -169,6 +174,5 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
             }
             s
         }
-    };
-    emit(&text, args.out.as_deref())
+    })
 }

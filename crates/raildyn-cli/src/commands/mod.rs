@@ -8,6 +8,7 @@ pub mod creep;
 pub mod curve;
 pub mod profile;
 pub mod report;
+pub mod simulate;
 pub mod stability;
 pub mod sweep;
 

@@ -156,39 +156,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     };
     let text = match args.format {
         Format::Json => serde_json::to_string_pretty(&report)? + "\n",
-        Format::Csv => {
-            // One row per mode; the verdict's fields, the same on every row, first.
-            let mut s = String::from(
-                "model,critical_speed_m_s,hunting_frequency_hz,instability,stable_throughout,\
-unstable_from_start,speed_min_m_s,speed_max_m_s,speed_m_s,re,im,frequency_hz,damping_ratio\n",
-            );
-            let opt = |v: Option<f64>| v.map_or(String::new(), |x| Num(x).to_string());
-            let case = format!(
-                "{},{},{},{},{},{},{},{},{}",
-                report.model,
-                opt(report.critical_speed_m_s),
-                opt(report.hunting_frequency_hz),
-                report.instability.map_or("", |i| match i {
-                    raildyn::analysis::stability::Instability::Hunting => "hunting",
-                    raildyn::analysis::stability::Instability::Divergence => "divergence",
-                }),
-                report.stable_throughout,
-                report.unstable_from_start,
-                Num(report.speed_min_m_s),
-                Num(report.speed_max_m_s),
-                Num(report.speed_m_s),
-            );
-            for m in &report.modes {
-                s.push_str(&format!(
-                    "{case},{},{},{},{}\n",
-                    Num(m.re),
-                    Num(m.im),
-                    Num(m.frequency_hz),
-                    Num(m.damping_ratio)
-                ));
-            }
-            s
-        }
+        Format::Csv => csv(&report),
         Format::Table => table(&report),
     };
     emit(&text, args.out.as_deref())
@@ -253,5 +221,40 @@ fn table(r: &Report) -> String {
         ]);
     }
     s.push_str(&t.render());
+    s
+}
+
+/// One row per mode, the verdict's fields (the same on every row) first.
+fn csv(report: &Report) -> String {
+    // One row per mode; the verdict's fields, the same on every row, first.
+    let mut s = String::from(
+        "model,critical_speed_m_s,hunting_frequency_hz,instability,stable_throughout,\
+unstable_from_start,speed_min_m_s,speed_max_m_s,speed_m_s,re,im,frequency_hz,damping_ratio\n",
+    );
+    let opt = |v: Option<f64>| v.map_or(String::new(), |x| Num(x).to_string());
+    let case = format!(
+        "{},{},{},{},{},{},{},{},{}",
+        report.model,
+        opt(report.critical_speed_m_s),
+        opt(report.hunting_frequency_hz),
+        report.instability.map_or("", |i| match i {
+            raildyn::analysis::stability::Instability::Hunting => "hunting",
+            raildyn::analysis::stability::Instability::Divergence => "divergence",
+        }),
+        report.stable_throughout,
+        report.unstable_from_start,
+        Num(report.speed_min_m_s),
+        Num(report.speed_max_m_s),
+        Num(report.speed_m_s),
+    );
+    for m in &report.modes {
+        s.push_str(&format!(
+            "{case},{},{},{},{}\n",
+            Num(m.re),
+            Num(m.im),
+            Num(m.frequency_hz),
+            Num(m.damping_ratio)
+        ));
+    }
     s
 }

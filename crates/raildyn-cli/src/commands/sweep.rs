@@ -134,17 +134,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     // Shard k of n: the k-th of n contiguous stretches of the cases.
     let share = |i: u64| (u128::from(total) * u128::from(i) / u128::from(n)) as u64;
     let mine = share(k)..share(k + 1);
-    let bar = if a.quiet || !std::io::stderr().is_terminal() {
-        ProgressBar::hidden()
-    } else {
-        let b = ProgressBar::new(mine.end - mine.start);
-        b.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {per_sec}, eta {eta}")
-                .unwrap_or_else(|_| ProgressStyle::default_bar()),
-        );
-        b.enable_steady_tick(std::time::Duration::from_millis(250));
-        b
-    };
+    let bar = progress_bar(a.quiet, mine.end - mine.start);
     let mut header: Vec<String> = vec!["case".into()];
     header.extend(sweep.grid().parameters.iter().map(|p| p.key.clone()));
     header.extend(fields.iter().cloned());
@@ -181,6 +171,21 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
     }
     bar.finish_and_clear();
     Ok(())
+}
+
+/// The progress bar of a run of `len` cases (hidden with `--quiet` or off a terminal): the
+/// count, the rate and the time left, redrawn every 250 ms.
+fn progress_bar(quiet: bool, len: u64) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let b = ProgressBar::new(len);
+    b.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} cases, {per_sec}, eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    b.enable_steady_tick(std::time::Duration::from_millis(250));
+    b
 }
 
 fn parse_shard(s: &str) -> anyhow::Result<(u64, u64)> {
@@ -323,26 +328,7 @@ fn merge(files: &[PathBuf], out: Option<&Path>) -> anyhow::Result<()> {
     let bad = |f: &Path, line: usize, why: &str| -> anyhow::Error {
         UsageError(format!("{}:{line}: {why}", f.display())).into()
     };
-    // First pass: the identity and header of each shard.
-    let mut shards: Vec<(ShardId, String, &PathBuf)> = Vec::new();
-    for f in files {
-        let text = first_lines(f, 2)?;
-        let id = text
-            .first()
-            .and_then(|l| ShardId::parse(l))
-            .ok_or_else(|| {
-                bad(
-                    f,
-                    1,
-                    "not a shard of `raildyn sweep --shard k/n` (its first line names the shard)",
-                )
-            })?;
-        let header = text
-            .get(1)
-            .cloned()
-            .ok_or_else(|| bad(f, 2, "no header line: the shard is cut short"))?;
-        shards.push((id, header, f));
-    }
+    let mut shards = read_identities(files)?;
     let Some((first, first_header, first_file)) = shards.first().cloned() else {
         return Err(UsageError("no shards given".into()).into());
     };
@@ -419,6 +405,33 @@ fn merge(files: &[PathBuf], out: Option<&Path>) -> anyhow::Result<()> {
         }
         Some(p) => write_atomically(p, write),
     }
+}
+
+/// Each shard's identity line and header, or the file that has none.
+fn read_identities(files: &[PathBuf]) -> anyhow::Result<Vec<(ShardId, String, &PathBuf)>> {
+    let bad = |f: &Path, line: usize, why: &str| -> anyhow::Error {
+        UsageError(format!("{}:{line}: {why}", f.display())).into()
+    };
+    let mut shards = Vec::new();
+    for f in files {
+        let text = first_lines(f, 2)?;
+        let id = text
+            .first()
+            .and_then(|l| ShardId::parse(l))
+            .ok_or_else(|| {
+                bad(
+                    f,
+                    1,
+                    "not a shard of `raildyn sweep --shard k/n` (its first line names the shard)",
+                )
+            })?;
+        let header = text
+            .get(1)
+            .cloned()
+            .ok_or_else(|| bad(f, 2, "no header line: the shard is cut short"))?;
+        shards.push((id, header, f));
+    }
+    Ok(shards)
 }
 
 /// The first `n` lines of a shard (a regular file), as text.

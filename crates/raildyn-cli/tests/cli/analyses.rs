@@ -179,3 +179,58 @@ fn csv_carries_the_json_data_in_shortest_numbers() {
         }
     }
 }
+
+#[test]
+fn simulate_prints_a_summary_a_series_and_refuses_bad_runs() {
+    // Issue 13's first floor. Above its linear critical speed (18.89 m/s) the paper's free
+    // wheelset's motion grows; at 50 m/s it runs into a limit cycle on the flange (7 mm
+    // clearance): raildyn's own output.
+    let o = raildyn(&["simulate", "--speed-m-s", "25", "--duration-s", "4"]);
+    let out = stdout(&o);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        out.contains("the motion grows") && out.contains("Dormand–Prince"),
+        "{out}"
+    );
+    let o = raildyn(&[
+        "simulate",
+        "--speed-m-s",
+        "50",
+        "--duration-s",
+        "20",
+        "--initial-lateral-mm",
+        "0.1",
+        "--format",
+        "json",
+    ]);
+    let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(j["summary"]["motion"], "steady", "{}", j["summary"]);
+    let max = j["summary"]["max_abs_lateral_m"].as_f64().unwrap();
+    assert!(max > 0.007 && max < 0.0075, "the flange holds it: {max}");
+    assert!(j["statistics"]["steps"].as_u64().unwrap() > 100);
+    let o = raildyn(&[
+        "simulate",
+        "--duration-s",
+        "0.1",
+        "--output-step-s",
+        "0.01",
+        "--format",
+        "csv",
+    ]);
+    let csv = stdout(&o);
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "time_s,distance_m,speed_m_s,wheelset1.lateral_m,wheelset1.yaw_rad,wheelset1.lateral_velocity_m_s,wheelset1.yaw_rate_rad_s"
+    );
+    assert_eq!(lines.count(), 11);
+    for bad in [
+        vec!["simulate", "--speed-m-s", "-3"],
+        vec!["simulate", "--duration-s", "0"],
+        vec!["simulate", "--initial-lateral-mm", "100"],
+        vec!["simulate", "--rtol", "2"],
+    ] {
+        let err = usage_error(&bad);
+        assert!(err.contains("--"), "{err}");
+    }
+}

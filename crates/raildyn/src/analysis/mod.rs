@@ -4,6 +4,7 @@
 
 pub mod curving;
 pub mod loaded_contact;
+pub mod simulation;
 pub mod stability;
 
 pub use curving::{CurveCase, CurvingError, CurvingResult, CurvingState};

@@ -5,5 +5,6 @@ pub mod eigen;
 pub mod elliptic;
 pub mod golden;
 pub mod newton;
+pub mod ode;
 pub mod smoothing;
 pub mod spline;

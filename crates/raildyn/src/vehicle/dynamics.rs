@@ -103,6 +103,27 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 }
 
 impl WheelsetModel<'_> {
+    /// Each wheel's analytic flange's vertical force and roll moment about the centre (zero
+    /// clear of the flange), for the treads' load balance.
+    fn flange_shares(&self, y: f64, a: f64, roll: f64) -> [[f64; 2]; 2] {
+        let mut out = [[0.0; 2]; 2];
+        let Some(f) = self.flange else { return out };
+        let (e, nu) = self.creep.material();
+        for (j, sigma) in [1.0, -1.0].into_iter().enumerate() {
+            if let Some((fc, approach)) = f.wheel(sigma, y, a) {
+                let normal = fc.curvatures.map_or(0.0, |k| {
+                    crate::creep::hertz_at_approach(k.a_per_m(), k.b_per_m(), approach, e, nu)
+                        .map_or(0.0, |h| h.normal_load_n())
+                });
+                let (sd, cd) = fc.contact_angle_rad.sin_cos();
+                let n = [0.0, -sigma * sd, cd];
+                let d = contact_point(sigma, &fc, roll);
+                out[j] = [normal * n[2], normal * (d[1] * n[2] - d[2] * n[1])];
+            }
+        }
+        out
+    }
+
     /// The equations of motion at `m`, speed `V` (m/s); `caches` keep each wheel's ellipse and
     /// coefficients between calls.
     pub fn equations(
@@ -133,11 +154,13 @@ impl WheelsetModel<'_> {
             ..Motion::steady(speed_m_s, 0.0)
         };
         let load = self.inertia.load_n;
+        // An analytic flange's Hertz force carries part of the load: the treads take the rest.
+        let flange_vertical = self.flange_shares(y, a, c.roll_rad);
         let state = WheelsetState {
             y_m: y,
             yaw_rad: a,
             spin_perturbation: 0.0,
-            normal_n: normal_loads(&c, load),
+            normal_n: normal_loads(&c, load, flange_vertical),
         };
         let contact = wheelset_forces(
             &c,
@@ -205,10 +228,22 @@ impl WheelsetModel<'_> {
     }
 }
 
-/// The tread's normal loads `[N_left, N_right]` that carry `load` N vertically and balance in
-/// roll about the wheelset centre (creep forces aside); half each where the two contacts cannot
-/// share it (a degenerate geometry).
-fn normal_loads(c: &crate::contact::WheelsetContact, load: f64) -> [f64; 2] {
+/// The treads' normal loads `[N_left, N_right]` that carry `load` N vertically and balance in
+/// roll about the wheelset centre (creep forces aside), with the flanges' vertical forces and
+/// roll moments `flange` (per wheel) taken first; half each where the two contacts cannot share
+/// it (a degenerate geometry). A tread the flange unloads keeps a thousandth of the load: the
+/// rigid contact has no wheel lift, and a tread without load has no creep law.
+fn normal_loads(c: &crate::contact::WheelsetContact, load: f64, flange: [[f64; 2]; 2]) -> [f64; 2] {
+    let floor = 1e-3 * load;
+    let n = normal_loads_balanced(
+        c,
+        load - flange[0][0] - flange[1][0],
+        -flange[0][1] - flange[1][1],
+    );
+    [n[0].max(floor), n[1].max(floor)]
+}
+
+fn normal_loads_balanced(c: &crate::contact::WheelsetContact, load: f64, moment: f64) -> [f64; 2] {
     let mut rows = [[0.0; 2]; 2];
     for (j, w) in [&c.left, &c.right].into_iter().enumerate() {
         let sigma = if j == 0 { 1.0 } else { -1.0 };
@@ -222,6 +257,9 @@ fn normal_loads(c: &crate::contact::WheelsetContact, load: f64) -> [f64; 2] {
     if det.abs() <= 1e-12 * (rows[0][0].abs() + rows[0][1].abs()).max(1e-300) {
         return [0.5 * load; 2];
     }
-    // [n_zL n_zR; m_L m_R]·N = [load, 0].
-    [load * rows[1][1] / det, -load * rows[1][0] / det]
+    // [n_zL n_zR; m_L m_R]·N = [load, moment].
+    [
+        (load * rows[1][1] - rows[0][1] * moment) / det,
+        (rows[0][0] * moment - load * rows[1][0]) / det,
+    ]
 }

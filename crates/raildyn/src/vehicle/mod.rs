@@ -5,6 +5,7 @@ pub mod bogie;
 pub mod dynamics;
 pub mod effects;
 pub mod linear;
+pub mod motion;
 pub mod systems;
 pub mod track;
 pub mod wheelset;

@@ -1,0 +1,183 @@
+//! `raildyn simulate`: the nonlinear equations of a wheelset on straight track integrated in
+//! time (issue 13's first floor: the free or restrained wheelset; the bogie, the vehicle, curves
+//! and irregularities are to come).
+
+use super::load_config;
+use crate::UsageError;
+use crate::output::{Format, Num, emit};
+use raildyn::analysis::simulation::{WheelsetHistory, WheelsetRun, simulate_wheelset};
+use raildyn::model::Model;
+use raildyn::numerics::ode::OdeOptions;
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Options of `raildyn simulate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The model: the free wheelset, or the wheelset on the `[restraint]` springs to a frame
+    /// moving at V.
+    #[arg(long, default_value = "free-wheelset", value_parser = ["free-wheelset", "restrained-wheelset"])]
+    model: String,
+    /// Constant speed V, m/s (default: operation.speed_m_s).
+    #[arg(long, value_name = "M/S", allow_hyphen_values = true)]
+    speed_m_s: Option<f64>,
+    /// Simulated time, s.
+    #[arg(
+        long,
+        default_value_t = 5.0,
+        value_name = "S",
+        allow_hyphen_values = true
+    )]
+    duration_s: f64,
+    /// Initial lateral displacement y(0), mm (at rest otherwise).
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        value_name = "MM",
+        allow_hyphen_values = true
+    )]
+    initial_lateral_mm: f64,
+    /// Time between output samples, s.
+    #[arg(
+        long,
+        default_value_t = 0.005,
+        value_name = "S",
+        allow_hyphen_values = true
+    )]
+    output_step_s: f64,
+    /// Relative tolerance of the integrator (Dormand–Prince 5(4); absolute 1e-9 of the state).
+    #[arg(
+        long,
+        default_value_t = 1e-6,
+        value_name = "TOL",
+        allow_hyphen_values = true
+    )]
+    rtol: f64,
+    /// table: the summary; csv: the time series (time_s, distance_m, speed_m_s, then
+    /// wheelset1.<dof>_<unit>); json: summary, solver statistics and the series.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Output file (written atomically; default: standard output).
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+}
+
+#[derive(Serialize)]
+struct Report<'a> {
+    model: &'a str,
+    speed_m_s: f64,
+    duration_s: f64,
+    initial_lateral_m: f64,
+    summary: raildyn::analysis::simulation::WheelsetSummary,
+    statistics: raildyn::numerics::ode::OdeStatistics,
+    samples: &'a [raildyn::analysis::simulation::WheelsetSample],
+}
+
+fn csv(h: &WheelsetHistory, speed: f64) -> String {
+    let mut s = String::from(
+        "time_s,distance_m,speed_m_s,wheelset1.lateral_m,wheelset1.yaw_rad,\
+wheelset1.lateral_velocity_m_s,wheelset1.yaw_rate_rad_s\n",
+    );
+    for p in &h.samples {
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{}",
+            Num(p.time_s),
+            Num(p.distance_m),
+            Num(speed),
+            Num(p.lateral_m),
+            Num(p.yaw_rad),
+            Num(p.lateral_velocity_m_s),
+            Num(p.yaw_rate_rad_s)
+        );
+    }
+    s
+}
+
+/// Runs the command.
+pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Result<()> {
+    let mut cfg = load_config(config, sets)?;
+    if args.model == "free-wheelset" {
+        // The free wheelset: no restraint, whatever the config says.
+        cfg.restraint.lateral_stiffness_n_m = 0.0;
+        cfg.restraint.yaw_stiffness_n_m_rad = 0.0;
+    }
+    let speed = args.speed_m_s.unwrap_or(cfg.operation.speed_m_s);
+    if !(args.rtol.is_finite() && args.rtol > 1e-14 && args.rtol < 0.1) {
+        return Err(UsageError(format!("--rtol {}: must lie in (1e-14, 0.1)", args.rtol)).into());
+    }
+    let model = Model::new(cfg).map_err(|e| UsageError(e.to_string()))?;
+    let run = WheelsetRun {
+        speed_m_s: speed,
+        duration_s: args.duration_s,
+        initial_lateral_m: args.initial_lateral_mm * 1e-3,
+        output_step_s: args.output_step_s,
+        options: OdeOptions {
+            rtol: args.rtol,
+            ..OdeOptions::default()
+        },
+    };
+    let history = simulate_wheelset(&model, &run).map_err(|e| match e {
+        // The message carries its causes; no chain to print again.
+        raildyn::analysis::simulation::SimulationError::Integration(_) => anyhow::anyhow!("{e}"),
+        other => UsageError(
+            other
+                .to_string()
+                .replace("speed_m_s", "--speed-m-s")
+                .replace("duration_s", "--duration-s")
+                .replace("output_step_s", "--output-step-s")
+                .replace("initial_lateral_m", "--initial-lateral-mm (in m)"),
+        )
+        .into(),
+    })?;
+    let summary = history.summary();
+    let text = match args.format {
+        Format::Csv => csv(&history, speed),
+        Format::Json => {
+            serde_json::to_string_pretty(&Report {
+                model: &args.model,
+                speed_m_s: speed,
+                duration_s: args.duration_s,
+                initial_lateral_m: run.initial_lateral_m,
+                summary,
+                statistics: history.statistics,
+                samples: &history.samples,
+            })? + "\n"
+        }
+        Format::Table => {
+            let st = history.statistics;
+            let motion = match summary.motion {
+                "steady" => "holds its amplitude (a limit cycle, or a neutral motion)",
+                "aperiodic" => "does not oscillate",
+                m => m,
+            };
+            let mut s = format!(
+                "{} at V = {speed} m/s for {} s from y(0) = {} mm: the motion {motion}\n",
+                args.model, args.duration_s, args.initial_lateral_mm
+            );
+            let _ = writeln!(
+                s,
+                "max |y| = {:.4} mm; RMS y over the second half {:.4} mm",
+                summary.max_abs_lateral_m * 1e3,
+                summary.rms_lateral_second_half_m * 1e3
+            );
+            if let (Some(r), Some(f)) = (summary.envelope_rate_per_s, summary.frequency_hz) {
+                // No "-0.0000".
+                let r = if r.abs() < 5e-5 { 0.0 } else { r };
+                let _ = writeln!(
+                    s,
+                    "envelope rate σ = {r:.4} 1/s at {f:.3} Hz (wavelength {:.2} m), from the peaks of the second half",
+                    speed / f
+                );
+            }
+            let _ = writeln!(
+                s,
+                "solver: Dormand–Prince 5(4), rtol {}: {} steps, {} rejected, {} evaluations",
+                args.rtol, st.steps, st.rejected, st.evaluations
+            );
+            s
+        }
+    };
+    emit(&text, args.out.as_deref())
+}

@@ -1,0 +1,353 @@
+//! An explicit adaptive Runge–Kutta integrator: Dormand–Prince 5(4) (Hairer, Nørsett and
+//! Wanner, *Solving Ordinary Differential Equations I*, §II.5, Table 5.2), the error of the
+//! embedded 4th-order solution controlled per component by `atol + rtol·|y|` (RMS norm), the step
+//! by Gustafsson's PI controller (ibid. §IV.2, exponents 0.7/5 and 0.4/5, safety 0.9, growth
+//! limited to [0.2, 5]). First same as last: six evaluations per accepted step.
+//!
+//! Written here, not taken from a crate, for the reason docs/model.md §13 gives with its
+//! measurements (the wheelset's equations are not stiff at the speeds of interest; diffsol's BDF
+//! and ode_solvers' DOPRI5 were built and timed against this one).
+
+/// Tolerances and limits of a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OdeOptions {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance, per component (the state's units).
+    pub atol: f64,
+    /// The first step, s (0: chosen from the derivative).
+    pub first_step: f64,
+    /// The largest step, s.
+    pub max_step: f64,
+    /// Refuse to go on after this many steps.
+    pub max_steps: usize,
+}
+
+impl Default for OdeOptions {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-6,
+            atol: 1e-9,
+            first_step: 0.0,
+            max_step: f64::INFINITY,
+            max_steps: 10_000_000,
+        }
+    }
+}
+
+/// What a run cost.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+pub struct OdeStatistics {
+    /// Accepted steps.
+    pub steps: usize,
+    /// Rejected steps.
+    pub rejected: usize,
+    /// Evaluations of the right-hand side.
+    pub evaluations: usize,
+}
+
+/// Why a run stopped early.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum OdeError<E> {
+    /// The right-hand side failed.
+    #[error("at t = {time_s} s: {error}")]
+    Rhs {
+        /// Time, s.
+        time_s: f64,
+        /// Why.
+        error: E,
+    },
+    /// The step fell below the round-off of t.
+    #[error("at t = {time_s} s the step fell to {step_s:e} s: the motion is too stiff or singular")]
+    StepTooSmall {
+        /// Time, s.
+        time_s: f64,
+        /// Step, s.
+        step_s: f64,
+    },
+    /// Too many steps.
+    #[error("more than {0} steps")]
+    TooManySteps(usize),
+    /// The state left the finite numbers.
+    #[error("at t = {0} s the state is not finite")]
+    NotFinite(f64),
+}
+
+// Dormand–Prince 5(4) coefficients.
+const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+/// The 5th-order weights minus the embedded 4th-order ones.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// Integrates `y' = f(t, y)` from `t0` to `t1` (> t0) with `y0`, calling `observe(t, y)` at
+/// `t0` and at every output time `t0 + k·output_step` (the steps are cut to land on them) and
+/// at `t1`. `f` writes the derivative into its last argument; state of `N` components.
+pub fn integrate<const N: usize, E2>(
+    mut f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E2>,
+    t0: f64,
+    t1: f64,
+    y0: [f64; N],
+    output_step: f64,
+    options: &OdeOptions,
+    mut observe: impl FnMut(f64, &[f64; N]),
+) -> Result<OdeStatistics, OdeError<E2>> {
+    let mut stats = OdeStatistics::default();
+    let mut t = t0;
+    let mut y = y0;
+    let mut k = [[0.0; N]; 7];
+    let mut eval = |t: f64, y: &[f64; N], out: &mut [f64; N], stats: &mut OdeStatistics| {
+        stats.evaluations += 1;
+        f(t, y, out).map_err(|error| OdeError::Rhs { time_s: t, error })
+    };
+    eval(t, &y, &mut k[0], &mut stats)?;
+    observe(t, &y);
+    let mut h = if options.first_step > 0.0 {
+        options.first_step
+    } else {
+        starting_step(&y, &k[0], options)
+    };
+    h = h.min(options.max_step).min(output_step).min(t1 - t0);
+    // Output times t0 + k·output_step (not summed, so no drift), the last one t1 itself.
+    let mut k_out: u64 = 1;
+    let output_time = |k: u64| {
+        let t = t0 + k as f64 * output_step;
+        if t > t1 - 1e-9 * output_step { t1 } else { t }
+    };
+    let mut next_output = output_time(k_out);
+    let mut previous_error: f64 = 1e-4;
+    let mut y_new;
+    while t < t1 {
+        if stats.steps + stats.rejected >= options.max_steps {
+            return Err(OdeError::TooManySteps(options.max_steps));
+        }
+        let target = next_output.min(t1);
+        let mut landing = false;
+        let mut step = h;
+        if t + step >= target - 1e-12 * target.abs().max(1.0) {
+            step = target - t;
+            landing = true;
+        }
+        if !landing && step <= 1e-14 * t.abs().max(1.0) {
+            return Err(OdeError::StepTooSmall {
+                time_s: t,
+                step_s: step,
+            });
+        }
+        // A stage the right-hand side refuses (a trial state beyond what the model takes, as a
+        // step too long into a flange) rejects the step; the run fails only when the step has
+        // shrunk to round-off.
+        let err = match stages(&mut eval, t, &y, step, &mut k, &mut stats, options) {
+            Ok((next, err)) => {
+                y_new = next;
+                err
+            }
+            Err(e) => {
+                if step <= 1e-12 * t.abs().max(1.0) {
+                    return Err(e);
+                }
+                stats.rejected += 1;
+                h = 0.25 * step;
+                continue;
+            }
+        };
+        if !err.is_finite() {
+            return Err(OdeError::NotFinite(t));
+        }
+        if err <= 1.0 {
+            stats.steps += 1;
+            t = if landing { target } else { t + step };
+            y = y_new;
+            k[0] = k[6];
+            let factor = if err == 0.0 {
+                5.0
+            } else {
+                0.9 * err.powf(-0.7 / 5.0) * previous_error.powf(0.4 / 5.0)
+            };
+            previous_error = err.max(1e-4);
+            if landing {
+                observe(t, &y);
+                if target < t1 {
+                    k_out += 1;
+                    next_output = output_time(k_out);
+                }
+            }
+            // A step cut to land on an output time does not shrink the next one.
+            let base = if landing { h.max(step) } else { step };
+            h = (base * factor.clamp(0.2, 5.0)).min(options.max_step);
+        } else {
+            stats.rejected += 1;
+            h = step * (0.9 * err.powf(-0.2)).clamp(0.2, 1.0);
+        }
+    }
+    Ok(stats)
+}
+
+/// Hairer's starting step: 1 % of |y|/|y'| in the tolerance's norm.
+fn starting_step<const N: usize>(y: &[f64; N], dy: &[f64; N], options: &OdeOptions) -> f64 {
+    let (mut d0, mut d1) = (0.0f64, 0.0f64);
+    for i in 0..N {
+        let s = options.atol + options.rtol * y[i].abs();
+        d0 += (y[i] / s).powi(2);
+        d1 += (dy[i] / s).powi(2);
+    }
+    let (d0, d1) = ((d0 / N as f64).sqrt(), (d1 / N as f64).sqrt());
+    if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    }
+}
+
+/// The six stages of one step of length `step` from `(t, y)` (`k[0]` = y'(t)), leaving the
+/// stages' derivatives in `k` (`k[6]` = y'(t + step), first same as last): the 5th-order state
+/// and the error estimate in the tolerance's RMS norm.
+fn stages<const N: usize, E2>(
+    eval: &mut impl FnMut(f64, &[f64; N], &mut [f64; N], &mut OdeStatistics) -> Result<(), OdeError<E2>>,
+    t: f64,
+    y: &[f64; N],
+    step: f64,
+    k: &mut [[f64; N]; 7],
+    stats: &mut OdeStatistics,
+    options: &OdeOptions,
+) -> Result<([f64; N], f64), OdeError<E2>> {
+    let mut stage = [0.0; N];
+    for s in 1..7 {
+        for i in 0..N {
+            let mut acc = 0.0;
+            for (j, a) in A[s].iter().enumerate().take(s) {
+                acc += a * k[j][i];
+            }
+            stage[i] = y[i] + step * acc;
+        }
+        eval(t + C[s] * step, &stage, &mut k[s], stats)?;
+    }
+    let mut err = 0.0;
+    for i in 0..N {
+        let mut e = 0.0;
+        for (j, w) in E.iter().enumerate() {
+            e += w * k[j][i];
+        }
+        let s = options.atol + options.rtol * y[i].abs().max(stage[i].abs());
+        err += (step * e / s).powi(2);
+    }
+    Ok((stage, (err / N as f64).sqrt()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_undamped_oscillator_keeps_its_energy_and_phase() {
+        // ẍ = −ω²x, ω = 2π: after 10 periods x = 1, v = 0 to the tolerance.
+        let w = std::f64::consts::TAU;
+        let mut last = [0.0; 2];
+        let stats = integrate(
+            |_, y: &[f64; 2], d: &mut [f64; 2]| -> Result<(), ()> {
+                d[0] = y[1];
+                d[1] = -w * w * y[0];
+                Ok(())
+            },
+            0.0,
+            10.0,
+            [1.0, 0.0],
+            0.5,
+            &OdeOptions {
+                rtol: 1e-10,
+                atol: 1e-12,
+                ..OdeOptions::default()
+            },
+            |_, y| last = *y,
+        )
+        .unwrap();
+        assert!(
+            (last[0] - 1.0).abs() < 1e-8 && last[1].abs() < 1e-7,
+            "{last:?}"
+        );
+        assert!(stats.evaluations == 1 + 6 * (stats.steps + stats.rejected));
+    }
+
+    #[test]
+    fn outputs_land_on_their_times() {
+        let mut times = Vec::new();
+        integrate(
+            |_, y: &[f64; 1], d: &mut [f64; 1]| -> Result<(), ()> {
+                d[0] = -y[0];
+                Ok(())
+            },
+            0.0,
+            1.0,
+            [1.0],
+            0.25,
+            &OdeOptions::default(),
+            |t, y| times.push((t, y[0])),
+        )
+        .unwrap();
+        let t: Vec<f64> = times.iter().map(|p| p.0).collect();
+        assert_eq!(t, [0.0, 0.25, 0.5, 0.75, 1.0]);
+        assert!((times[4].1 - (-1.0f64).exp()).abs() < 1e-6);
+    }
+
+    #[test]
+    fn output_times_do_not_drift_onto_the_end() {
+        // 12.9 s by 0.1 s: 130 outputs, the last exactly at 12.9 (summing 0.1 would land a
+        // 3e-14 s step before it).
+        let mut n = 0;
+        let mut last = 0.0;
+        integrate(
+            |_, y: &[f64; 1], d: &mut [f64; 1]| -> Result<(), ()> {
+                d[0] = -y[0];
+                Ok(())
+            },
+            0.0,
+            12.9,
+            [1.0],
+            0.1,
+            &OdeOptions::default(),
+            |t, _| {
+                n += 1;
+                last = t;
+            },
+        )
+        .unwrap();
+        assert_eq!((n, last), (130, 12.9));
+    }
+}
