@@ -108,8 +108,10 @@ fn the_generalised_forces_linearise_to_the_linear_model() {
     // matrices, on the paper's pair at 1:40 solved exactly with given coefficients (f11 = f22 =
     // 10 MN, f23 = 10 kN·m, f33 = 1 kN·m²), every effect on, V = 20 m/s. Every entry within
     // 0.1 % but K_αα: the nonlinear forces carry the pre-stress of the static spin forces,
-    // ±f23·sin δ'0/r0 per wheel, turning with the yaw, which the linear model neglects
-    // (docs/model.md §6.1) — 2·f23·e0·sin δ'0/r0 = 1,666 N·m/rad here; measured 1,618.
+    // ±f23·sin δ'0/r0 per wheel, on the lever e0·cos δ'0 − r0·sin δ'0 as the wheelset yaws,
+    // which the linear model neglects (docs/model.md §6.1.1) — 2·f23·(e0·cos δ'0 −
+    // r0·sin δ'0)·sin δ'0/r0 = 1,613.7 N·m/rad here; measured 1,617.8 (proportional to f23,
+    // independent of f33).
     let c = config(&[]);
     let (gk, lk, gc, lc) = jacobians(&c, 20.0);
     for r in 0..2 {
