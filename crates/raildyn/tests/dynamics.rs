@@ -213,10 +213,12 @@ fn a_small_disturbance_grows_or_decays_as_the_least_damped_eigenvalue_says() {
             "{speed}: ω {omega} vs {im}"
         );
     }
-    // With spin creep the frequencies still agree, but the nonlinear model's yaw stiffness
-    // carries the static spin forces' pre-stress that the linear model neglects (the Jacobian
-    // test above): its hunting sets in earlier. Measured (raildyn's own output, docs/model.md
-    // §6.1.1): σ −0.0501 against −0.0688 1/s at 12 m/s, +0.1094 against +0.0751 at 22 m/s.
+    // With spin creep and Hertz coefficients the frequencies still agree, but the nonlinear
+    // model carries two pre-stresses the paper's linear model leaves out: the static spin
+    // forces turning with the yaw (`effects.spin_prestress` adds that one to the linear model)
+    // and the change of the coefficients with each wheel's load and curvatures under the static
+    // spin creepage (not in the linear model; docs/model.md §6.1.1). Measured (raildyn's own
+    // output): σ −0.0501 against −0.0688 1/s at 12 m/s, +0.1094 against +0.0751 at 22 m/s.
     let model = Model::new(Config::default()).unwrap();
     for speed in [12.0, 22.0] {
         let ((sigma, omega), (re, im)) = rate_and_frequency(&model, speed, 6.0);
@@ -227,6 +229,20 @@ fn a_small_disturbance_grows_or_decays_as_the_least_damped_eigenvalue_says() {
         assert!(
             sigma.signum() == re.signum() && sigma > re,
             "{speed}: σ {sigma} vs {re}"
+        );
+    }
+    // With given coefficients the second is absent, and with `effects.spin_prestress` the
+    // linear model carries the first: the two models agree within 2 %.
+    let model = Model::new(config(&["effects.spin_prestress=true"])).unwrap();
+    for speed in [12.0, 22.0] {
+        let ((sigma, omega), (re, im)) = rate_and_frequency(&model, speed, 6.0);
+        assert!(
+            (sigma - re).abs() <= 0.02 * re.abs(),
+            "{speed}: σ {sigma} vs {re}"
+        );
+        assert!(
+            (omega - im).abs() <= 0.02 * im,
+            "{speed}: ω {omega} vs {im}"
         );
     }
 }

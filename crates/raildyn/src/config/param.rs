@@ -160,6 +160,7 @@ params! {
     EffectsGravitationalStiffness => effects.gravitational_stiffness: v;
     EffectsSpinCreep => effects.spin_creep: v;
     EffectsGyroscopic => effects.gyroscopic: v;
+    EffectsSpinPrestress => effects.spin_prestress: v;
     OperationSpeedMS => operation.speed_m_s: v;
 }
 

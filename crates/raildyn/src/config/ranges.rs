@@ -179,9 +179,11 @@ pub fn rule(p: Param) -> String {
         | ContactWheelProfileRight
         | ContactRailProfileRight => "a bundled profile's name or a file path",
         ContactNormal => "auto | rigid | elastic",
-        ContactFlange | EffectsGravitationalStiffness | EffectsSpinCreep | EffectsGyroscopic => {
-            "true | false"
-        }
+        ContactFlange
+        | EffectsGravitationalStiffness
+        | EffectsSpinCreep
+        | EffectsGyroscopic
+        | EffectsSpinPrestress => "true | false",
         CreepLaw => "linear | shen-hedrick-elkins | polach | fastsim",
         CreepCoefficients => "hertz | given (then f11, f22, f23, f33 are required)",
         CreepPolachKa | CreepPolachKs | CreepPolachFrictionRatio => "(0, 1] dimensionless",

@@ -15,6 +15,12 @@ pub struct Effects {
     pub spin_creep: bool,
     /// Gyroscopic coupling from the spin inertia `Iy` and `V/r0` (linear models).
     pub gyroscopic: bool,
+    /// The linear models' pre-stress of the static spin forces (`±f23·sin δ'0/r0` per wheel on
+    /// the lever `e0·cos δ'0 − r0·sin δ'0` as the wheelset yaws: `K_αα += 2·f23·(e0·cos δ'0 −
+    /// r0·sin δ'0)·sin δ'0/r0`), which the nonlinear equations of the time domain carry by
+    /// themselves; off by default, as in the paper's model (docs/model.md §6.1.1).
+    #[serde(default)]
+    pub spin_prestress: bool,
 }
 
 impl Default for Effects {
@@ -23,6 +29,7 @@ impl Default for Effects {
             gravitational_stiffness: true,
             spin_creep: true,
             gyroscopic: true,
+            spin_prestress: false,
         }
     }
 }

@@ -12,7 +12,8 @@
 //! - creep damping `C_c = [[2f22·χ²·g_n, 2f23·χ·s], [−2f23·χ, 2f11·e0² + 2f33·c²]]`;
 //! - gyroscopic `C_g = [[0, −Γ·Iy/r0], [Γ·Iy/r0, 0]]`;
 //! - `K = [[W·z_yy + 2f23·χ·s·(Γ − k_δ)/r0, −2f22·χ·g_n], [2f11·e0·γe/r0 + 2f33·c²·(Γ − k_δ)/r0,
-//!   2f23 + W·z_αα]]`, `z_yy`, `z_αα` the second derivatives of the centre height (gravity does
+//!   2f23 + W·z_αα (+ the pre-stress `2f23·(e0·c − r0·sin δ'0)·sin δ'0/r0` with
+//!   `effects.spin_prestress`)]]`, `z_yy`, `z_αα` the second derivatives of the centre height (gravity does
 //!   work `−W·g·dz`; the normal forces are constraint forces),
 //!
 //! with `s = 1` (gravitational stiffness on) or `c²` (off) on the spin force, and the
@@ -203,6 +204,13 @@ pub fn wheelset_matrices(
         0.0
     };
     let spin_slope = (big_gamma - k_delta) / r0;
+    // The static spin forces' pre-stress on the yaw (docs/model.md §6.1.1), when asked for.
+    let prestress = if fx.spin_prestress {
+        let sd = delta.sin();
+        2.0 * f23 * (e0 * c - r0 * sd) * sd / r0
+    } else {
+        0.0
+    };
     WheelsetMatrices {
         mass: [
             [
@@ -226,7 +234,7 @@ pub fn wheelset_matrices(
             ],
             [
                 2.0 * f.f11_n * e0 * gamma / r0 + 2.0 * f33 * c * c * spin_slope,
-                2.0 * f23 + w * height_aa,
+                2.0 * f23 + w * height_aa + prestress,
             ],
         ],
     }
