@@ -290,3 +290,92 @@ fn a_run_is_the_same_twice() {
     );
     assert_eq!(a, b);
 }
+
+#[test]
+fn without_creep_or_damping_the_energy_is_conserved() {
+    // Issue 13: with the creep forces off (every coefficient 0) and no damper, the restrained
+    // wheelset on its springs is conservative: kinetic energy ½(m + Ix·Γ²)·ẏ² + ½·Iz·α̇², the
+    // springs' ½·k_y·y² + ½·k_ψ·α², the load's W·g·z(y, α) (the gyroscopic moments do no work).
+    // Its total stays within the integrator's tolerance over 2 s (about 13 periods).
+    use raildyn::analysis::simulation::{WheelsetRun, simulate_wheelset};
+    use raildyn::numerics::ode::OdeOptions;
+    let c = config_defaults(&[
+        "creep.coefficients=given",
+        "creep.f11_n=0",
+        "creep.f22_n=0",
+        "creep.f23_n_m=0",
+        "creep.f33_n_m2=0",
+        "restraint.lateral_stiffness_n_m=1e6",
+        "restraint.yaw_stiffness_n_m_rad=1e6",
+    ]);
+    let model = Model::new(c.clone()).unwrap();
+    let run = WheelsetRun {
+        speed_m_s: 20.0,
+        duration_s: 2.0,
+        initial_lateral_m: 2e-3,
+        output_step_s: 1e-3,
+        options: OdeOptions {
+            rtol: 1e-10,
+            atol: 1e-13,
+            ..OdeOptions::default()
+        },
+    };
+    let h = simulate_wheelset(&model, &run).unwrap();
+    let geometry = model.geometry();
+    let inertia = raildyn::model::wheelset_inertia(&c);
+    let energy = |p: &raildyn::analysis::simulation::WheelsetSample| {
+        let (y, a) = (p.lateral_m, p.yaw_rad);
+        let g = |y, a| geometry.evaluate(y, a).unwrap();
+        let roll_y = (g(y + 1e-6, a).roll_rad - g(y - 1e-6, a).roll_rad) / 2e-6;
+        let kinetic = 0.5
+            * (inertia.mass_kg + inertia.roll_inertia_kg_m2 * roll_y * roll_y)
+            * p.lateral_velocity_m_s.powi(2)
+            + 0.5 * inertia.yaw_inertia_kg_m2 * p.yaw_rate_rad_s.powi(2);
+        let springs = 0.5 * 1e6 * y * y + 0.5 * 1e6 * a * a;
+        kinetic + springs + inertia.load_n * g(y, a).centre_height_m
+    };
+    let e0 = energy(&h.samples[0]);
+    let worst = h
+        .samples
+        .iter()
+        .map(|p| (energy(p) - e0).abs())
+        .fold(0.0, f64::max);
+    println!("energy {e0:.6} J, worst drift {worst:.3e} J");
+    assert!(worst <= 1e-4 * e0, "{worst} of {e0}");
+}
+
+#[test]
+fn the_restrained_wheelset_decays_as_its_eigenvalue() {
+    // The restrained wheelset (springs 1 MN/m and 1 MN·m/rad to a frame moving at V), spin creep
+    // off: the simulated envelope against the least damped eigenvalue of
+    // `raildyn stability --model restrained-wheelset`, within 2 %.
+    use raildyn::vehicle::StabilityModel;
+    let c = config_defaults(&[
+        "effects.spin_creep=false",
+        "restraint.lateral_stiffness_n_m=1e6",
+        "restraint.yaw_stiffness_n_m_rad=1e6",
+    ]);
+    let model = Model::new(c).unwrap();
+    let system = model
+        .stability_system(StabilityModel::RestrainedWheelset)
+        .unwrap();
+    let run = raildyn::analysis::simulation::WheelsetRun {
+        speed_m_s: 30.0,
+        duration_s: 3.0,
+        initial_lateral_m: 1e-4,
+        output_step_s: 5e-4,
+        options: raildyn::numerics::ode::OdeOptions {
+            rtol: 1e-9,
+            atol: 1e-13,
+            ..Default::default()
+        },
+    };
+    let h = raildyn::analysis::simulation::simulate_wheelset(&model, &run).unwrap();
+    let p: Vec<(f64, f64)> = peaks(&h).into_iter().filter(|p| p.0 > 0.5).collect();
+    let n = p.len() - 1;
+    let sigma = (p[n].1 / p[0].1).ln() / (p[n].0 - p[0].0);
+    let omega = std::f64::consts::TAU * n as f64 / (p[n].0 - p[0].0);
+    let (re, im) = system.leading_eigenvalue(30.0).unwrap();
+    println!("restrained: σ {sigma:.5} ω {omega:.4}; eigenvalue {re:.5} ± {im:.4}i");
+    assert!((sigma - re).abs() <= 0.02 * re.abs() && (omega - im).abs() <= 0.02 * im);
+}
