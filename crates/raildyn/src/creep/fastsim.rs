@@ -170,25 +170,7 @@ impl Fastsim {
 
     /// The bound's integral over the unit ellipse on this grid, `Σ shape·(dx/a)·(dy/b)`.
     fn unit_shape_sum(&self) -> f64 {
-        *self.unit_shape_sum.get_or_init(|| {
-            let (y0, dy) = self.strips(1.0);
-            let mut sum = 0.0;
-            for j in 0..self.ny {
-                let y = y0 + (j as f64 + 0.5) * dy;
-                let ey = 1.0 - y * y;
-                if ey <= 0.0 {
-                    continue;
-                }
-                let (x0, _, dx, cells) = self.row(1.0, ey);
-                let mut row_sum = 0.0;
-                for k in 0..cells {
-                    let xc = x0 - k as f64 * dx;
-                    row_sum += self.bound_shape((ey - xc * xc).max(0.0));
-                }
-                sum += row_sum * dx * dy;
-            }
-            sum
-        })
+        *self.unit_shape_sum.get_or_init(|| self.shape_sum(1.0, 1.0))
     }
 
     /// The bound's integral on the grid of the ellipse (a, b), summed cell by cell.
