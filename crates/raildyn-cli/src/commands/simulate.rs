@@ -5,11 +5,14 @@
 use super::load_config;
 use crate::UsageError;
 use crate::output::{Format, Num, emit};
-use raildyn::analysis::simulation::{WheelsetHistory, WheelsetRun, simulate_wheelset};
+use raildyn::analysis::simulation::{
+    WheelsetHistory, WheelsetRun, simulate_wheelset_with_progress,
+};
 use raildyn::model::Model;
 use raildyn::numerics::ode::OdeOptions;
 use serde::Serialize;
 use std::fmt::Write as _;
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 /// Options of `raildyn simulate`.
@@ -61,6 +64,9 @@ pub struct Args {
     /// Output file (written atomically; default: standard output).
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
 }
 
 #[derive(Serialize)]
@@ -118,7 +124,26 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
             ..OdeOptions::default()
         },
     };
-    let history = simulate_wheelset(&model, &run).map_err(|e| match e {
+    // A bar on stderr (a terminal only, not with --quiet), in simulated seconds, redrawn every
+    // 250 ms: visible within a second of wall time on a long run.
+    let bar = if args.quiet || !std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let b = indicatif::ProgressBar::new((args.duration_s * 1000.0).ceil() as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {msg} of simulated time, eta {eta}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b.enable_steady_tick(std::time::Duration::from_millis(250));
+        b
+    };
+    let progress = |t: f64| {
+        bar.set_position((t * 1000.0) as u64);
+        bar.set_message(format!("{t:.1} s"));
+    };
+    let history = simulate_wheelset_with_progress(&model, &run, &progress);
+    bar.finish_and_clear();
+    let history = history.map_err(|e| match e {
         // The message carries its causes; no chain to print again.
         raildyn::analysis::simulation::SimulationError::Integration(_) => anyhow::anyhow!("{e}"),
         other => UsageError(

@@ -99,6 +99,15 @@ pub fn simulate_wheelset(
     model: &Model,
     run: &WheelsetRun,
 ) -> Result<WheelsetHistory, SimulationError> {
+    simulate_wheelset_with_progress(model, run, &|_| {})
+}
+
+/// [`simulate_wheelset`], telling `progress` the simulated time (s) at every output sample.
+pub fn simulate_wheelset_with_progress(
+    model: &Model,
+    run: &WheelsetRun,
+    progress: &dyn Fn(f64),
+) -> Result<WheelsetHistory, SimulationError> {
     run.check()?;
     let bogie = model.bogie()?;
     let config = model.config();
@@ -139,6 +148,7 @@ pub fn simulate_wheelset(
         run.output_step_s,
         &run.options,
         |t, s| {
+            progress(t);
             samples.push(WheelsetSample {
                 time_s: t,
                 distance_m: v * t,
