@@ -138,6 +138,22 @@ fn joined_negative_values(
     out
 }
 
+/// The error and its causes joined by ": ", leaving out a cause whose text the message before
+/// it already carries (the library's messages name their causes).
+fn chain(e: &anyhow::Error) -> String {
+    let mut out = e.to_string();
+    let mut last = out.clone();
+    for cause in e.chain().skip(1) {
+        let text = cause.to_string();
+        if !last.contains(&text) {
+            out.push_str(": ");
+            out.push_str(&text);
+        }
+        last = text;
+    }
+    out
+}
+
 fn main() -> ExitCode {
     let cli = match parse() {
         Ok(cli) => cli,
@@ -162,7 +178,7 @@ fn main() -> ExitCode {
                 eprintln!("error: {u}");
                 ExitCode::from(2)
             } else {
-                eprintln!("error: {e:#}");
+                eprintln!("error: {}", chain(&e));
                 ExitCode::from(1)
             }
         }
