@@ -184,3 +184,25 @@ fn main() -> ExitCode {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #[derive(Debug, thiserror::Error)]
+    #[error("left wheel: {source}")]
+    struct Outer {
+        source: Inner,
+    }
+
+    #[derive(Debug, thiserror::Error)]
+    #[error("normal load -3 N: must be positive")]
+    struct Inner;
+
+    #[test]
+    fn a_cause_the_message_carries_is_not_repeated() {
+        let e = anyhow::Error::new(Outer { source: Inner }).context("the integration stopped");
+        assert_eq!(
+            super::chain(&e),
+            "the integration stopped: left wheel: normal load -3 N: must be positive"
+        );
+    }
+}
