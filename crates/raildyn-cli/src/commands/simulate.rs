@@ -1,15 +1,14 @@
-//! `raildyn simulate`: the nonlinear equations of a wheelset on straight track integrated in
-//! time (issue 13's first floor: the free or restrained wheelset; the bogie, the vehicle, curves
-//! and irregularities are to come).
+//! `raildyn simulate`: the nonlinear equations on straight track integrated in time (issue 13's
+//! first floor: the free or restrained wheelset, the bogie and the 17-DOF vehicle with nonlinear
+//! wheelsets and linear suspensions; curves and irregularities are to come).
 
 use super::load_config;
 use crate::UsageError;
 use crate::output::{Format, Num, emit};
-use raildyn::analysis::simulation::{
-    WheelsetHistory, WheelsetRun, simulate_wheelset_with_progress,
-};
+use raildyn::analysis::simulation::{SystemHistory, WheelsetRun, simulate_system};
 use raildyn::model::Model;
 use raildyn::numerics::ode::OdeOptions;
+use raildyn::vehicle::StabilityModel;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
@@ -18,9 +17,11 @@ use std::path::PathBuf;
 /// Options of `raildyn simulate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The model: the free wheelset, or the wheelset on the `[restraint]` springs to a frame
-    /// moving at V.
-    #[arg(long, default_value = "free-wheelset", value_parser = ["free-wheelset", "restrained-wheelset"])]
+    /// The model: the free wheelset, the wheelset on the `[restraint]` springs to a frame moving
+    /// at V, the bogie (frame and two wheelsets, the secondary to a body moving straight) or the
+    /// paper's 17-DOF vehicle; the wheelsets by their nonlinear equations, the suspensions linear.
+    #[arg(long, default_value = "free-wheelset",
+          value_parser = ["free-wheelset", "restrained-wheelset", "bogie", "vehicle"])]
     model: String,
     /// Constant speed V, m/s (default: operation.speed_m_s).
     #[arg(long, value_name = "M/S", allow_hyphen_values = true)]
@@ -77,26 +78,24 @@ struct Report<'a> {
     initial_lateral_m: f64,
     summary: raildyn::analysis::simulation::WheelsetSummary,
     statistics: raildyn::numerics::ode::OdeStatistics,
-    samples: &'a [raildyn::analysis::simulation::WheelsetSample],
+    columns: Vec<String>,
+    time_s: &'a [f64],
+    states: &'a [Vec<f64>],
 }
 
-fn csv(h: &WheelsetHistory, speed: f64) -> String {
-    let mut s = String::from(
-        "time_s,distance_m,speed_m_s,wheelset1.lateral_m,wheelset1.yaw_rad,\
-wheelset1.lateral_velocity_m_s,wheelset1.yaw_rate_rad_s\n",
-    );
-    for p in &h.samples {
-        let _ = writeln!(
-            s,
-            "{},{},{},{},{},{},{}",
-            Num(p.time_s),
-            Num(p.distance_m),
-            Num(speed),
-            Num(p.lateral_m),
-            Num(p.yaw_rad),
-            Num(p.lateral_velocity_m_s),
-            Num(p.yaw_rate_rad_s)
-        );
+fn csv(h: &SystemHistory, speed: f64) -> String {
+    let mut s = String::from("time_s,distance_m,speed_m_s");
+    for c in h.columns() {
+        s.push(',');
+        s.push_str(&c);
+    }
+    s.push('\n');
+    for (t, state) in h.time_s.iter().zip(&h.states) {
+        let _ = write!(s, "{},{},{}", Num(*t), Num(speed * t), Num(speed));
+        for v in state {
+            let _ = write!(s, ",{}", Num(*v));
+        }
+        s.push('\n');
     }
     s
 }
@@ -141,7 +140,8 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
         bar.set_position((t * 1000.0) as u64);
         bar.set_message(format!("{t:.1} s"));
     };
-    let history = simulate_wheelset_with_progress(&model, &run, &progress);
+    let which = StabilityModel::parse(&args.model).unwrap_or(StabilityModel::FreeWheelset);
+    let history = simulate_system(&model, which, &run, &progress);
     bar.finish_and_clear();
     let history = history.map_err(|e| match e {
         // The message carries its causes; no chain to print again.
@@ -167,42 +167,48 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
                 initial_lateral_m: run.initial_lateral_m,
                 summary,
                 statistics: history.statistics,
-                samples: &history.samples,
+                columns: history.columns(),
+                time_s: &history.time_s,
+                states: &history.states,
             })? + "\n"
         }
-        Format::Table => {
-            let st = history.statistics;
-            let motion = match summary.motion {
-                "steady" => "holds its amplitude (a limit cycle, or a neutral motion)",
-                "aperiodic" => "does not oscillate",
-                m => m,
-            };
-            let mut s = format!(
-                "{} at V = {speed} m/s for {} s from y(0) = {} mm: the motion {motion}\n",
-                args.model, args.duration_s, args.initial_lateral_mm
-            );
-            let _ = writeln!(
-                s,
-                "max |y| = {:.4} mm; RMS y over the second half {:.4} mm",
-                summary.max_abs_lateral_m * 1e3,
-                summary.rms_lateral_second_half_m * 1e3
-            );
-            if let (Some(r), Some(f)) = (summary.envelope_rate_per_s, summary.frequency_hz) {
-                // No "-0.0000".
-                let r = if r.abs() < 5e-5 { 0.0 } else { r };
-                let _ = writeln!(
-                    s,
-                    "envelope rate σ = {r:.4} 1/s at {f:.3} Hz (wavelength {:.2} m), from the peaks of the second half",
-                    speed / f
-                );
-            }
-            let _ = writeln!(
-                s,
-                "solver: Dormand–Prince 5(4), rtol {}: {} steps, {} rejected, {} evaluations",
-                args.rtol, st.steps, st.rejected, st.evaluations
-            );
-            s
-        }
+        Format::Table => table(args, speed, &history),
     };
     emit(&text, args.out.as_deref())
+}
+
+/// The summary as text.
+fn table(args: &Args, speed: f64, history: &SystemHistory) -> String {
+    let summary = history.summary();
+    let st = history.statistics;
+    let motion = match summary.motion {
+        "steady" => "holds its amplitude (a limit cycle, or a neutral motion)",
+        "aperiodic" => "does not oscillate",
+        m => m,
+    };
+    let mut s = format!(
+        "{} at V = {speed} m/s for {} s from y(0) = {} mm (the leading wheelset): the motion {motion}\n",
+        args.model, args.duration_s, args.initial_lateral_mm
+    );
+    let _ = writeln!(
+        s,
+        "max |y| = {:.4} mm; RMS y over the second half {:.4} mm",
+        summary.max_abs_lateral_m * 1e3,
+        summary.rms_lateral_second_half_m * 1e3
+    );
+    if let (Some(r), Some(f)) = (summary.envelope_rate_per_s, summary.frequency_hz) {
+        // No "-0.0000".
+        let r = if r.abs() < 5e-5 { 0.0 } else { r };
+        let _ = writeln!(
+            s,
+            "envelope rate σ = {r:.4} 1/s at {f:.3} Hz (wavelength {:.2} m), from the peaks of the second half",
+            speed / f
+        );
+    }
+    let _ = writeln!(
+        s,
+        "solver: Dormand–Prince 5(4), rtol {}: {} steps, {} rejected, {} evaluations",
+        args.rtol, st.steps, st.rejected, st.evaluations
+    );
+    s
 }

@@ -234,3 +234,47 @@ fn simulate_prints_a_summary_a_series_and_refuses_bad_runs() {
         assert!(err.contains("--"), "{err}");
     }
 }
+
+#[test]
+fn simulate_runs_the_bogie_and_the_vehicle_with_named_columns() {
+    let o = raildyn(&[
+        "simulate",
+        "--model",
+        "vehicle",
+        "--duration-s",
+        "0.02",
+        "--output-step-s",
+        "0.01",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    let header = csv.lines().next().unwrap();
+    for col in [
+        "car_body.roll_rad",
+        "bogie2.yaw_rad",
+        "wheelset4.lateral_m",
+        "wheelset1.yaw_rate_rad_s",
+    ] {
+        assert!(header.split(',').any(|c| c == col), "{col} in {header}");
+    }
+    assert_eq!(header.split(',').count(), 3 + 34);
+    assert_eq!(csv.lines().count(), 1 + 3);
+    // The bogie above its linear critical speed (50.5 m/s) runs into a limit cycle on the
+    // flange (raildyn's own output).
+    let o = raildyn(&[
+        "simulate",
+        "--model",
+        "bogie",
+        "--speed-m-s",
+        "60",
+        "--duration-s",
+        "5",
+        "--format",
+        "json",
+    ]);
+    let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(j["summary"]["motion"], "steady", "{}", j["summary"]);
+    assert!(j["summary"]["max_abs_lateral_m"].as_f64().unwrap() > 0.007);
+}

@@ -185,62 +185,275 @@ pub struct WheelsetSummary {
 impl WheelsetHistory {
     /// The run's summary.
     pub fn summary(&self) -> WheelsetSummary {
-        let s = &self.samples;
-        let max_abs_lateral_m = s.iter().map(|p| p.lateral_m.abs()).fold(0.0, f64::max);
-        let half = s.last().map_or(0.0, |p| 0.5 * p.time_s);
-        let late: Vec<&WheelsetSample> = s.iter().filter(|p| p.time_s >= half).collect();
-        let rms = if late.is_empty() {
-            0.0
-        } else {
-            (late.iter().map(|p| p.lateral_m * p.lateral_m).sum::<f64>() / late.len() as f64).sqrt()
-        };
-        // Cycles between the up-crossings of zero; each cycle's largest y is its peak (a motion
-        // that hits a flange has several local maxima per cycle).
-        let mut crossings = Vec::new();
-        for w in late.windows(2) {
-            if w[0].lateral_m < 0.0 && w[1].lateral_m >= 0.0 {
-                let f = w[0].lateral_m / (w[0].lateral_m - w[1].lateral_m);
-                crossings.push(w[0].time_s + f * (w[1].time_s - w[0].time_s));
-            }
-        }
-        let peaks: Vec<(f64, f64)> = crossings
-            .windows(2)
-            .map(|c| {
-                late.iter()
-                    .filter(|p| p.time_s >= c[0] && p.time_s < c[1])
-                    .map(|p| (p.time_s, p.lateral_m))
-                    .fold(
-                        (c[0], f64::NEG_INFINITY),
-                        |a, b| if b.1 > a.1 { b } else { a },
-                    )
-            })
-            .filter(|p| p.1 > 0.0)
-            .collect();
-        let (rate, freq, change) = match (peaks.as_slice(), crossings.as_slice()) {
-            ([first, .., last], [c0, .., cn]) if last.0 > first.0 => {
-                let change = (last.1 / first.1).ln();
-                (
-                    Some(change / (last.0 - first.0)),
-                    Some((crossings.len() - 1) as f64 / (cn - c0)),
-                    change,
-                )
-            }
-            _ => (None, None, 0.0),
-        };
-        // Over the second half the peaks change by more than 5 %: it decays or grows; else it
-        // holds its amplitude (a limit cycle, or a neutral motion).
-        let motion = match rate {
-            Some(_) if change < -0.05 => "decays",
-            Some(_) if change > 0.05 => "grows",
-            Some(_) => "steady",
-            None => "aperiodic",
-        };
-        WheelsetSummary {
-            max_abs_lateral_m,
-            rms_lateral_second_half_m: rms,
-            envelope_rate_per_s: rate,
-            frequency_hz: freq,
-            motion,
+        let t: Vec<f64> = self.samples.iter().map(|p| p.time_s).collect();
+        let y: Vec<f64> = self.samples.iter().map(|p| p.lateral_m).collect();
+        summarise(&t, &y)
+    }
+}
+
+/// The summary of a lateral displacement `y` sampled at `t`.
+fn summarise(t: &[f64], y: &[f64]) -> WheelsetSummary {
+    let max_abs_lateral_m = y.iter().map(|v| v.abs()).fold(0.0, f64::max);
+    let half = t.last().map_or(0.0, |v| 0.5 * v);
+    let late: Vec<(f64, f64)> = t
+        .iter()
+        .zip(y)
+        .filter(|p| *p.0 >= half)
+        .map(|(a, b)| (*a, *b))
+        .collect();
+    let rms = if late.is_empty() {
+        0.0
+    } else {
+        (late.iter().map(|p| p.1 * p.1).sum::<f64>() / late.len() as f64).sqrt()
+    };
+    // Cycles between the up-crossings of zero; each cycle's largest y is its peak (a motion
+    // that hits a flange has several local maxima per cycle).
+    let mut crossings = Vec::new();
+    for w in late.windows(2) {
+        if w[0].1 < 0.0 && w[1].1 >= 0.0 {
+            let f = w[0].1 / (w[0].1 - w[1].1);
+            crossings.push(w[0].0 + f * (w[1].0 - w[0].0));
         }
     }
+    let peaks: Vec<(f64, f64)> = crossings
+        .windows(2)
+        .map(|c| {
+            late.iter()
+                .filter(|p| p.0 >= c[0] && p.0 < c[1])
+                .copied()
+                .fold(
+                    (c[0], f64::NEG_INFINITY),
+                    |a, b| if b.1 > a.1 { b } else { a },
+                )
+        })
+        .filter(|p| p.1 > 0.0)
+        .collect();
+    let (rate, freq, change) = match (peaks.as_slice(), crossings.as_slice()) {
+        ([first, .., last], [c0, .., cn]) if last.0 > first.0 => {
+            let change = (last.1 / first.1).ln();
+            (
+                Some(change / (last.0 - first.0)),
+                Some((crossings.len() - 1) as f64 / (cn - c0)),
+                change,
+            )
+        }
+        _ => (None, None, 0.0),
+    };
+    // Over the second half the peaks change by more than 5 %: it decays or grows; else it holds
+    // its amplitude (a limit cycle, or a neutral motion).
+    let motion = match rate {
+        Some(_) if change < -0.05 => "decays",
+        Some(_) if change > 0.05 => "grows",
+        Some(_) => "steady",
+        None => "aperiodic",
+    };
+    WheelsetSummary {
+        max_abs_lateral_m,
+        rms_lateral_second_half_m: rms,
+        envelope_rate_per_s: rate,
+        frequency_hz: freq,
+        motion,
+    }
+}
+
+impl SystemHistory {
+    /// The summary of the first wheelset's lateral displacement.
+    pub fn summary(&self) -> WheelsetSummary {
+        let iy = self.wheelsets[0].0;
+        let y: Vec<f64> = self.states.iter().map(|s| s[iy]).collect();
+        summarise(&self.time_s, &y)
+    }
+
+    /// The CSV column of each state: `<body>.<dof>_<unit>` for the positions, then
+    /// `<body>.<dof>_velocity_m_s` / `_rate_rad_s` (`wheelset1.lateral_m`, `bogie1.yaw_rad`,
+    /// `car_body.roll_rate_rad_s`, …; wheelsets and bogies numbered from the front).
+    pub fn columns(&self) -> Vec<String> {
+        let names: Vec<(String, &'static str)> = self.dofs.iter().map(|d| column(d)).collect();
+        let mut out: Vec<String> = names
+            .iter()
+            .map(|(body, dof)| {
+                let unit = if *dof == "lateral" { "m" } else { "rad" };
+                format!("{body}.{dof}_{unit}")
+            })
+            .collect();
+        out.extend(names.iter().map(|(body, dof)| {
+            if *dof == "lateral" {
+                format!("{body}.lateral_velocity_m_s")
+            } else {
+                format!("{body}.{dof}_rate_rad_s")
+            }
+        }));
+        out
+    }
+}
+
+/// A linear system's degree of freedom (`leading bogie trailing wheelset yaw`) as a body and a
+/// coordinate (`wheelset2`, `yaw`).
+fn column(dof: &str) -> (String, &'static str) {
+    let coordinate = if dof.ends_with("lateral") {
+        "lateral"
+    } else if dof.ends_with("roll") {
+        "roll"
+    } else {
+        "yaw"
+    };
+    let words: Vec<&str> = dof.split(' ').collect();
+    let body = match words.as_slice() {
+        ["wheelset", _] => "wheelset1".to_string(),
+        ["body", _] => "car_body".to_string(),
+        ["bogie", _] => "bogie1".to_string(),
+        [first, "wheelset", _] => format!("wheelset{}", if *first == "leading" { 1 } else { 2 }),
+        [first, "bogie", _] => format!("bogie{}", if *first == "leading" { 1 } else { 2 }),
+        [b, "bogie", w, "wheelset", _] => format!(
+            "wheelset{}",
+            1 + 2 * usize::from(*b != "leading") + usize::from(*w != "leading")
+        ),
+        _ => dof.replace(' ', "_"),
+    };
+    (body, coordinate)
+}
+
+/// A run of any of the linear models' systems with their wheelsets nonlinear: the time and,
+/// per sample, every degree of freedom's position then velocity.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SystemHistory {
+    /// The model's degrees of freedom, as the linear system names them.
+    pub dofs: Vec<String>,
+    /// The wheelsets' (lateral, yaw) degrees of freedom.
+    pub wheelsets: Vec<(usize, usize)>,
+    /// Sample times, s.
+    pub time_s: Vec<f64>,
+    /// Per sample: the positions of `dofs` (m, rad), then their velocities (m/s, rad/s).
+    pub states: Vec<Vec<f64>>,
+    /// Steps, rejections, evaluations.
+    pub statistics: OdeStatistics,
+}
+
+/// Simulates `which` (free or restrained wheelset, bogie, 17-DOF vehicle) on straight track:
+/// its suspension and bodies as the linear system has them (springs and dampers are linear;
+/// with the wheelsets' matrices left out), each wheelset by its nonlinear equations
+/// ([`WheelsetModel::equations`]). The first wheelset starts at `initial_lateral_m`, everything
+/// else at rest in the centre. `progress` is told the simulated time at every sample.
+pub fn simulate_system(
+    model: &Model,
+    which: crate::vehicle::StabilityModel,
+    run: &WheelsetRun,
+    progress: &dyn Fn(f64),
+) -> Result<SystemHistory, SimulationError> {
+    use crate::vehicle::StabilityModel as S;
+    match which {
+        S::FreeWheelset | S::RestrainedWheelset => run_system::<4>(model, which, run, progress),
+        S::Bogie => run_system::<12>(model, which, run, progress),
+        S::Vehicle => run_system::<34>(model, which, run, progress),
+    }
+}
+
+/// The linear system of `which` with the wheelsets' matrices left out: its bodies, springs and
+/// dampers.
+fn structure(
+    model: &Model,
+    which: crate::vehicle::StabilityModel,
+) -> Result<crate::vehicle::linear::LinearSystem, SimulationError> {
+    let zero = crate::vehicle::linear::WheelsetMatrices {
+        mass: [[0.0; 2]; 2],
+        creep_damping: [[0.0; 2]; 2],
+        gyroscopic: [[0.0; 2]; 2],
+        stiffness: [[0.0; 2]; 2],
+    };
+    let centre = model.centred_contact().map_err(ModelError::from)?;
+    Ok(crate::vehicle::systems::stability_system(
+        which,
+        &crate::model::vehicle_parameters(model.config()),
+        &zero,
+        centre.roll_coefficient,
+    ))
+}
+
+fn run_system<const N: usize>(
+    model: &Model,
+    which: crate::vehicle::StabilityModel,
+    run: &WheelsetRun,
+    progress: &dyn Fn(f64),
+) -> Result<SystemHistory, SimulationError> {
+    use crate::vehicle::StabilityModel as S;
+    run.check()?;
+    let bogie = model.bogie()?;
+    let config = model.config();
+    let w = WheelsetModel {
+        geometry: bogie.geometry.as_ref(),
+        inertia: wheelset_inertia(config),
+        rolling_radius_m: bogie.bogie.rolling_radius_m,
+        creep: &bogie.creep,
+        effects: bogie.effects,
+        flange: bogie.flange_contact.as_ref(),
+    };
+    let structure = structure(model, which)?;
+    let d = N / 2;
+    debug_assert_eq!(structure.n(), d);
+    let wheelsets: Vec<(usize, usize)> = match which {
+        S::FreeWheelset | S::RestrainedWheelset => vec![(0, 1)],
+        S::Bogie => vec![(2, 3), (4, 5)],
+        S::Vehicle => vec![(9, 10), (11, 12), (13, 14), (15, 16)],
+    };
+    let v = run.speed_m_s;
+    let mut caches = vec![[None, None]; wheelsets.len()];
+    let (k, c, m) = (&structure.stiffness, &structure.damping, &structure.mass);
+    let rhs = |_t: f64, s: &[f64; N], ds: &mut [f64; N]| -> Result<(), DynamicsError> {
+        let (q, qd) = s.split_at(d);
+        let mut force = [0.0; N];
+        let mut mass = [0.0; N];
+        for i in 0..d {
+            let mut f = 0.0;
+            for j in 0..d {
+                f -= k[i * d + j] * q[j] + c[i * d + j] * qd[j];
+            }
+            force[i] = f;
+            mass[i] = m[i * d + i];
+        }
+        for (n, &(iy, ia)) in wheelsets.iter().enumerate() {
+            let e = w.equations(
+                &WheelsetMotion {
+                    y_m: q[iy],
+                    yaw_rad: q[ia],
+                    y_velocity_m_s: qd[iy],
+                    yaw_rate_rad_s: qd[ia],
+                },
+                v,
+                &mut caches[n],
+            )?;
+            force[iy] += e.force[0];
+            force[ia] += e.force[1];
+            mass[iy] += e.mass[0];
+            mass[ia] += e.mass[1];
+        }
+        for i in 0..d {
+            ds[i] = qd[i];
+            ds[d + i] = force[i] / mass[i];
+        }
+        Ok(())
+    };
+    let mut start = [0.0; N];
+    start[wheelsets[0].0] = run.initial_lateral_m;
+    let mut time_s = Vec::new();
+    let mut states = Vec::new();
+    let statistics = integrate(
+        rhs,
+        0.0,
+        run.duration_s,
+        start,
+        run.output_step_s,
+        &run.options,
+        |t, s| {
+            progress(t);
+            time_s.push(t);
+            states.push(s.to_vec());
+        },
+    )?;
+    Ok(SystemHistory {
+        dofs: structure.dofs.clone(),
+        wheelsets,
+        time_s,
+        states,
+        statistics,
+    })
 }
