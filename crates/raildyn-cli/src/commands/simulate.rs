@@ -58,8 +58,9 @@ pub struct Args {
         allow_hyphen_values = true
     )]
     rtol: f64,
-    /// table: the summary; csv: the time series (time_s, distance_m, speed_m_s, then
-    /// wheelset1.<dof>_<unit>); json: summary, solver statistics and the series.
+    /// table: the summary; csv: the time series (time_s, distance_m, speed_m_s, then every
+    /// state as <body>.<dof>_<unit>, then per wheelset Y/Q and ΔQ/Q of each wheel and the
+    /// axle's ΣY in N); json: summary, solver statistics and the series.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
     /// Output file (written atomically; default: standard output).
@@ -81,6 +82,7 @@ struct Report<'a> {
     columns: Vec<String>,
     time_s: &'a [f64],
     states: &'a [Vec<f64>],
+    wheel_forces: &'a [Vec<f64>],
 }
 
 fn csv(h: &SystemHistory, speed: f64) -> String {
@@ -90,9 +92,9 @@ fn csv(h: &SystemHistory, speed: f64) -> String {
         s.push_str(&c);
     }
     s.push('\n');
-    for (t, state) in h.time_s.iter().zip(&h.states) {
+    for ((t, state), forces) in h.time_s.iter().zip(&h.states).zip(&h.wheel_forces) {
         let _ = write!(s, "{},{},{}", Num(*t), Num(speed * t), Num(speed));
-        for v in state {
+        for v in state.iter().chain(forces) {
             let _ = write!(s, ",{}", Num(*v));
         }
         s.push('\n');
@@ -170,6 +172,7 @@ pub fn run(config: &Option<PathBuf>, sets: &[String], args: &Args) -> anyhow::Re
                 columns: history.columns(),
                 time_s: &history.time_s,
                 states: &history.states,
+                wheel_forces: &history.wheel_forces,
             })? + "\n"
         }
         Format::Table => table(args, speed, &history),

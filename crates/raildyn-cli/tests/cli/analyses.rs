@@ -221,9 +221,16 @@ fn simulate_prints_a_summary_a_series_and_refuses_bad_runs() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "time_s,distance_m,speed_m_s,wheelset1.lateral_m,wheelset1.yaw_rad,wheelset1.lateral_velocity_m_s,wheelset1.yaw_rate_rad_s"
+        "time_s,distance_m,speed_m_s,wheelset1.lateral_m,wheelset1.yaw_rad,wheelset1.lateral_velocity_m_s,wheelset1.yaw_rate_rad_s,\
+wheelset1.left_y_over_q,wheelset1.right_y_over_q,wheelset1.left_delta_q_over_q,wheelset1.right_delta_q_over_q,wheelset1.sum_y_n"
     );
-    assert_eq!(lines.count(), 11);
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 11);
+    // At rest 1 mm to the left the rails push the wheelset back: its force on the track ΣY is
+    // positive, of the order of the gravitational stiffness (6.2e5 N/m in the linear model)
+    // times 1 mm (raildyn's own output: 584 N).
+    let sum_y: f64 = rows[0].rsplit(',').next().unwrap().parse().unwrap();
+    assert!(sum_y > 400.0 && sum_y < 800.0, "{sum_y}");
     for bad in [
         vec!["simulate", "--speed-m-s", "-3"],
         vec!["simulate", "--duration-s", "0"],
@@ -259,7 +266,9 @@ fn simulate_runs_the_bogie_and_the_vehicle_with_named_columns() {
     ] {
         assert!(header.split(',').any(|c| c == col), "{col} in {header}");
     }
-    assert_eq!(header.split(',').count(), 3 + 34);
+    // 17 positions and velocities, then five wheel-force columns per wheelset.
+    assert_eq!(header.split(',').count(), 3 + 34 + 4 * 5);
+    assert!(header.ends_with("wheelset4.sum_y_n"), "{header}");
     assert_eq!(csv.lines().count(), 1 + 3);
     // The bogie above its linear critical speed (50.5 m/s) runs into a limit cycle on the
     // flange (raildyn's own output).

@@ -264,9 +264,11 @@ impl SystemHistory {
         summarise(&self.time_s, &y)
     }
 
-    /// The CSV column of each state: `<body>.<dof>_<unit>` for the positions, then
+    /// The CSV columns: each state's `<body>.<dof>_<unit>` for the positions, then
     /// `<body>.<dof>_velocity_m_s` / `_rate_rad_s` (`wheelset1.lateral_m`, `bogie1.yaw_rad`,
-    /// `car_body.roll_rate_rad_s`, …; wheelsets and bogies numbered from the front).
+    /// `car_body.roll_rate_rad_s`, …; wheelsets and bogies numbered from the front), then each
+    /// wheelset's `left_y_over_q`, `right_y_over_q`, `left_delta_q_over_q`,
+    /// `right_delta_q_over_q` and `sum_y_n` ([`SystemHistory::wheel_forces`]).
     pub fn columns(&self) -> Vec<String> {
         let names: Vec<(String, &'static str)> = self.dofs.iter().map(|d| column(d)).collect();
         let mut out: Vec<String> = names
@@ -283,6 +285,17 @@ impl SystemHistory {
                 format!("{body}.{dof}_rate_rad_s")
             }
         }));
+        for n in 1..=self.wheelsets.len() {
+            for q in [
+                "left_y_over_q",
+                "right_y_over_q",
+                "left_delta_q_over_q",
+                "right_delta_q_over_q",
+                "sum_y_n",
+            ] {
+                out.push(format!("wheelset{n}.{q}"));
+            }
+        }
         out
     }
 }
@@ -325,6 +338,11 @@ pub struct SystemHistory {
     pub time_s: Vec<f64>,
     /// Per sample: the positions of `dofs` (m, rad), then their velocities (m/s, rad/s).
     pub states: Vec<Vec<f64>>,
+    /// Per sample and wheelset: the left and right wheels' Y/Q (Y toward the field side, as
+    /// the derailment quotient takes it), ΔQ/Q (the change of the vertical force over the
+    /// static W/2) and the axle's ΣY (N, the wheelset's lateral force on the track, +y left):
+    /// five numbers a wheelset ([`SystemHistory::columns`] names them).
+    pub wheel_forces: Vec<Vec<f64>>,
     /// Steps, rejections, evaluations.
     pub statistics: OdeStatistics,
 }
@@ -367,6 +385,49 @@ fn structure(
         &zero,
         centre.roll_coefficient,
     ))
+}
+
+/// Per wheelset of `state` (positions then velocities): left and right Y/Q, left and right
+/// ΔQ/Q over the static `q0`, and ΣY ([`SystemHistory::wheel_forces`]).
+fn wheel_force_row(
+    w: &WheelsetModel<'_>,
+    wheelsets: &[(usize, usize)],
+    state: &[f64],
+    speed: f64,
+    caches: &mut [[Option<crate::vehicle::ContactCache>; 2]],
+    q0: f64,
+) -> Vec<f64> {
+    let d = state.len() / 2;
+    let mut row = Vec::with_capacity(5 * wheelsets.len());
+    for (n, &(iy, ia)) in wheelsets.iter().enumerate() {
+        let m = WheelsetMotion {
+            y_m: state[iy],
+            yaw_rad: state[ia],
+            y_velocity_m_s: state[d + iy],
+            yaw_rate_rad_s: state[d + ia],
+        };
+        match w.equations(&m, speed, &mut caches[n]) {
+            Ok(e) => {
+                let [l, r] = [e.contact.wheels[0].force_n(), e.contact.wheels[1].force_n()];
+                let quotient = |f: [f64; 3], sigma: f64| {
+                    if f[2] != 0.0 {
+                        -sigma * f[1] / f[2]
+                    } else {
+                        f64::NAN
+                    }
+                };
+                row.extend([
+                    quotient(l, 1.0),
+                    quotient(r, -1.0),
+                    (l[2] - q0) / q0,
+                    (r[2] - q0) / q0,
+                    -(l[1] + r[1]),
+                ]);
+            }
+            Err(_) => row.extend([f64::NAN; 5]),
+        }
+    }
+    row
 }
 
 fn run_system<const N: usize>(
@@ -436,6 +497,9 @@ fn run_system<const N: usize>(
     start[wheelsets[0].0] = run.initial_lateral_m;
     let mut time_s = Vec::new();
     let mut states = Vec::new();
+    let mut wheel_forces = Vec::new();
+    let mut sample_caches = vec![[None, None]; wheelsets.len()];
+    let q0 = 0.5 * w.inertia.load_n;
     let statistics = integrate(
         rhs,
         0.0,
@@ -447,6 +511,9 @@ fn run_system<const N: usize>(
             progress(t);
             time_s.push(t);
             states.push(s.to_vec());
+            // The wheel forces at the sample (the state was accepted, so its equations hold).
+            let row = wheel_force_row(&w, &wheelsets, s, v, &mut sample_caches, q0);
+            wheel_forces.push(row);
         },
     )?;
     Ok(SystemHistory {
@@ -454,6 +521,7 @@ fn run_system<const N: usize>(
         wheelsets,
         time_s,
         states,
+        wheel_forces,
         statistics,
     })
 }
