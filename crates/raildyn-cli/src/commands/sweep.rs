@@ -301,24 +301,16 @@ impl ShardId {
 /// FNV-1a (64 bits) of everything that decides a sweep's rows: raildyn's version, the effective
 /// base configuration, the analysis, the model, the fields and the grid as given.
 fn sweep_fingerprint(base_toml: &str, a: &RunArgs, fields: &[String]) -> u64 {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut eat = |s: &str| {
-        for b in s.bytes().chain(std::iter::once(0)) {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    };
-    eat(env!("CARGO_PKG_VERSION"));
-    eat(base_toml);
-    eat(&a.analysis);
-    eat(&a.model);
-    for f in fields {
-        eat(f);
+    let mut h = crate::stamp::Fnv::new();
+    let pieces = [env!("CARGO_PKG_VERSION"), base_toml, &a.analysis, &a.model]
+        .into_iter()
+        .chain(fields.iter().map(String::as_str))
+        .chain(a.params.iter().map(String::as_str));
+    // Each piece closed by a zero byte, so that no two lists of pieces run together alike.
+    for p in pieces {
+        h.eat(p.bytes().chain(std::iter::once(0)));
     }
-    for p in &a.params {
-        eat(p);
-    }
-    h
+    h.0
 }
 
 /// Joins shards into the unsharded CSV, streaming: every shard must carry its identity line,

@@ -94,74 +94,35 @@ impl WheelsetRun {
     }
 }
 
-/// Simulates the model's wheelset (free, or on the `[restraint]` springs when they are set).
+/// Simulates the model's wheelset (free, or on the `[restraint]` springs when they are set):
+/// [`simulate_system`] of the restrained wheelset (whose springs are zero for the free one),
+/// its history as samples of the one wheelset.
 pub fn simulate_wheelset(
     model: &Model,
     run: &WheelsetRun,
 ) -> Result<WheelsetHistory, SimulationError> {
-    simulate_wheelset_with_progress(model, run, &|_| {})
-}
-
-/// [`simulate_wheelset`], telling `progress` the simulated time (s) at every output sample.
-pub fn simulate_wheelset_with_progress(
-    model: &Model,
-    run: &WheelsetRun,
-    progress: &dyn Fn(f64),
-) -> Result<WheelsetHistory, SimulationError> {
-    run.check()?;
-    let bogie = model.bogie()?;
-    let config = model.config();
-    let w = WheelsetModel {
-        geometry: bogie.geometry.as_ref(),
-        inertia: wheelset_inertia(config),
-        rolling_radius_m: bogie.bogie.rolling_radius_m,
-        creep: &bogie.creep,
-        effects: bogie.effects,
-        flange: bogie.flange_contact.as_ref(),
-    };
-    let (ky, kpsi) = (
-        config.restraint.lateral_stiffness_n_m,
-        config.restraint.yaw_stiffness_n_m_rad,
-    );
-    let v = run.speed_m_s;
-    let mut caches = [None, None];
-    let rhs = |_t: f64, s: &[f64; 4], d: &mut [f64; 4]| -> Result<(), DynamicsError> {
-        let m = WheelsetMotion {
-            y_m: s[0],
-            yaw_rad: s[1],
-            y_velocity_m_s: s[2],
-            yaw_rate_rad_s: s[3],
-        };
-        let e = w.equations(&m, v, &mut caches)?;
-        d[0] = s[2];
-        d[1] = s[3];
-        d[2] = (e.force[0] - ky * s[0]) / e.mass[0];
-        d[3] = (e.force[1] - kpsi * s[1]) / e.mass[1];
-        Ok(())
-    };
-    let mut samples = Vec::with_capacity((run.duration_s / run.output_step_s) as usize + 2);
-    let statistics = integrate(
-        rhs,
-        0.0,
-        run.duration_s,
-        [run.initial_lateral_m, 0.0, 0.0, 0.0],
-        run.output_step_s,
-        &run.options,
-        |t, s| {
-            progress(t);
-            samples.push(WheelsetSample {
-                time_s: t,
-                distance_m: v * t,
-                lateral_m: s[0],
-                yaw_rad: s[1],
-                lateral_velocity_m_s: s[2],
-                yaw_rate_rad_s: s[3],
-            })
-        },
+    let h = simulate_system(
+        model,
+        crate::vehicle::StabilityModel::RestrainedWheelset,
+        run,
+        &|_| {},
     )?;
+    let samples = h
+        .time_s
+        .iter()
+        .zip(&h.states)
+        .map(|(&t, s)| WheelsetSample {
+            time_s: t,
+            distance_m: run.speed_m_s * t,
+            lateral_m: s[0],
+            yaw_rad: s[1],
+            lateral_velocity_m_s: s[2],
+            yaw_rate_rad_s: s[3],
+        })
+        .collect();
     Ok(WheelsetHistory {
         samples,
-        statistics,
+        statistics: h.statistics,
     })
 }
 

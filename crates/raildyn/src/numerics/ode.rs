@@ -4,9 +4,9 @@
 //! by Gustafsson's PI controller (ibid. §IV.2, exponents 0.7/5 and 0.4/5, safety 0.9, growth
 //! limited to [0.2, 5]). First same as last: six evaluations per accepted step.
 //!
-//! Written here, not taken from a crate, for the reason docs/model.md §13 gives with its
-//! measurements (the wheelset's equations are not stiff at the speeds of interest; diffsol's BDF
-//! and ode_solvers' DOPRI5 were built and timed against this one).
+//! Written here, not taken from a crate, for the reason docs/model.md §13 gives: the build cost
+//! measured (a cold release build of diffsol 117 s, of ode_solvers 16 s) against the README's
+//! build budget; the runtime comparison with diffsol's BDF on the vehicle is still to be made.
 
 /// Tolerances and limits of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
