@@ -74,6 +74,37 @@ fn elastic_wheel_direct(b: Bencher, y: f64) {
     b.bench_local(|| e.wheel(1.0, black_box(&pose), &mut scratch).unwrap());
 }
 
+/// Issue 12: the elastic contact of one wheel from its table (`contact.elastic_table`), S1002
+/// on 60E1 at 1:40, 40 µm below the rigid contact at its roll: the tread (y = 0, 3 mm) and the
+/// flange (y = −7 mm); `table = false` is the direct search at the same poses. Target ≤ 1 µs.
+#[divan::bench(args = [(0.0, true), (0.0, false), (3e-3, true), (3e-3, false), (-7e-3, true), (-7e-3, false)])]
+fn elastic_wheel_table(b: Bencher, (y, table): (f64, bool)) {
+    use raildyn::contact::elastic::WheelsetPose;
+    let cfg = raildyn::config::load(
+        None,
+        &[
+            "contact.model=profiles".into(),
+            "track.rail_inclination_rad=\"1:40\"".into(),
+            format!("contact.elastic_table={table}"),
+        ],
+    )
+    .unwrap();
+    let m = raildyn::model::Model::new(cfg).unwrap();
+    let e = m.elastic().unwrap();
+    let r = e.wheelset().row(y).unwrap();
+    let pose = WheelsetPose {
+        y_m: y,
+        z_m: r.centre_height_m - e.centre_height_m() - 4e-5,
+        roll_rad: r.roll_rad,
+        yaw_rad: 1e-3,
+    };
+    let mut scratch = raildyn::contact::elastic::ElasticScratch::default();
+    // The nodes the pose needs, built before the timing.
+    e.wheel(1.0, &pose, &mut scratch).unwrap();
+    e.wheel(-1.0, &pose, &mut scratch).unwrap();
+    b.bench_local(|| e.wheel(-1.0, black_box(&pose), &mut scratch).unwrap());
+}
+
 /// Issue 14 item 2: EN 15302 Annex B for 56 amplitudes (1.0–6.5 mm by 0.1 mm) on the Annex E
 /// Δr tables E1–E4 (target ≤ 0.2 ms each, E4 no slower than E1).
 #[divan::bench(args = ["E1", "E2", "E3", "E4"])]

@@ -195,12 +195,12 @@ pub fn solve(
                 roll_rad: roll,
                 yaw_rad: case.yaw_rad,
             };
-            let p = elastic.wheel(sigma, &pose, scratch).map_err(|source| {
-                LoadedContactError::Geometry {
+            let p = elastic
+                .wheel_direct(sigma, &pose, scratch)
+                .map_err(|source| LoadedContactError::Geometry {
                     wheel: side,
                     source,
-                }
-            })?;
+                })?;
             let both = if j == 0 {
                 [&p, &WheelPatches::NONE]
             } else {

@@ -109,6 +109,14 @@ pub struct Contact {
     /// virtual-penetration methods of non-Hertzian contact take about 0.55 for the patch's
     /// shape (Kik & Piotrowski 2008). Default 1.
     pub penetration_reduction: f64,
+    /// Whether the elastic contact is evaluated from a table over each wheel's lateral
+    /// position, with the penetration at run time (`true`: 0.2–0.4 µs a wheel, the time domain
+    /// 5–6× faster), or by the direct strip search at every evaluation (`false`, default: 2–6
+    /// µs). Poses outside the table, and the table's cells that disagree with the direct
+    /// search, use the direct search either way. Not yet the default: its hand-overs to the
+    /// direct search are steps of up to a few 1e-3 of a patch's load, which two runs of the
+    /// test suite did not get through (docs/model.md §12.9).
+    pub elastic_table: bool,
     /// Whether the analytic models (two arcs, cone) have a flange: `true` (default) gives them
     /// one at `flangeway_clearance_m` with the flank angle `flange_angle_rad`; `false` keeps the
     /// paper's treads without end (their wheelsets then run past the clearance unhindered).
@@ -170,6 +178,7 @@ impl Default for Contact {
             rail_profile_smoothing_m: None,
             normal: NormalContact::Auto,
             penetration_reduction: 1.0,
+            elastic_table: false,
             flange: true,
             flange_angle_rad: 70.0f64.to_radians(),
         }

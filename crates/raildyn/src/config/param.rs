@@ -106,6 +106,7 @@ params! {
     ContactRailProfileSmoothingM => contact.rail_profile_smoothing_m: o;
     ContactNormal => contact.normal: v;
     ContactPenetrationReduction => contact.penetration_reduction: v;
+    ContactElasticTable => contact.elastic_table: v;
     ContactFlange => contact.flange: v;
     ContactFlangeAngleRad => contact.flange_angle_rad: v;
     TrackRailInclinationRad => track.rail_inclination_rad: v;

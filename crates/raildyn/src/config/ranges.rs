@@ -186,6 +186,7 @@ pub fn rule(p: Param) -> String {
         | ContactRailProfileRight => "a bundled profile's name or a file path",
         ContactNormal => "auto | rigid | elastic",
         ContactFlange
+        | ContactElasticTable
         | EffectsGravitationalStiffness
         | EffectsSpinCreep
         | EffectsGyroscopic

@@ -24,6 +24,7 @@
 
 pub use super::elastic_strips::{CUT_FROM, CUT_FULL, ElasticScratch, STRIP_M};
 use super::elastic_strips::{EDGE, Piece, WheelPose, WheelStrips};
+use super::elastic_table::{Context, WheelTable};
 use super::profile_wheelset::ProfileWheelset;
 pub use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
 use super::{ContactCurvatures, ContactError, WheelContact};
@@ -154,6 +155,8 @@ pub struct ElasticProfileContact {
     reduction: f64,
     /// Left, right.
     strips: [WheelStrips; 2],
+    /// Left, right: the tabulated contact (`contact::elastic_table`), where it is on.
+    tables: Option<Box<[WheelTable; 2]>>,
 }
 
 impl ElasticProfileContact {
@@ -187,7 +190,26 @@ impl ElasticProfileContact {
             stiffness,
             reduction,
             strips,
+            tables: None,
         })
+    }
+
+    /// The same contact evaluated from a table over the wheels' lateral positions where a pose
+    /// lies inside it (`on`; `contact.elastic_table`), by the direct strip search elsewhere
+    /// (docs/model.md §12.9). The table's nodes are built on first use.
+    pub fn tabulated(mut self, on: bool) -> Self {
+        self.tables = on.then(|| {
+            Box::new([
+                WheelTable::new(&self.wheelset, 1.0),
+                WheelTable::new(&self.wheelset, -1.0),
+            ])
+        });
+        self
+    }
+
+    /// Whether poses inside the table are evaluated from it.
+    pub fn is_tabulated(&self) -> bool {
+        self.tables.is_some()
     }
 
     /// The rigid geometry.
@@ -221,6 +243,28 @@ impl ElasticProfileContact {
         widening_m: f64,
         scratch: &mut ElasticScratch,
     ) -> Result<WheelPatches, ContactError> {
+        self.wheel_by(sigma, pose, widening_m, scratch, true)
+    }
+
+    /// [`ElasticProfileContact::wheel`] by the direct strip search, whether or not the contact
+    /// is tabulated.
+    pub fn wheel_direct(
+        &self,
+        sigma: f64,
+        pose: &WheelsetPose,
+        scratch: &mut ElasticScratch,
+    ) -> Result<WheelPatches, ContactError> {
+        self.wheel_by(sigma, pose, 0.0, scratch, false)
+    }
+
+    fn wheel_by(
+        &self,
+        sigma: f64,
+        pose: &WheelsetPose,
+        widening_m: f64,
+        scratch: &mut ElasticScratch,
+        table: bool,
+    ) -> Result<WheelPatches, ContactError> {
         let outside = |reason| ContactError::OutsideDomain {
             y_m: pose.y_m,
             yaw_rad: pose.yaw_rad,
@@ -245,10 +289,27 @@ impl ElasticProfileContact {
             height: pose.z_m + self.z_centre,
             reduction: self.reduction,
         };
-        let strips = &self.strips[usize::from(sigma < 0.0)];
-        strips
-            .evaluate(&self.wheelset, &self.stiffness, &wheel_pose, scratch)
-            .map_err(outside)?;
+        let i = usize::from(sigma < 0.0);
+        let strips = &self.strips[i];
+        let tabulated = match self.tables.as_deref() {
+            Some(tables) if table => {
+                let cx = Context {
+                    ws: &self.wheelset,
+                    strips,
+                    stiffness: &self.stiffness,
+                    reduction: self.reduction,
+                };
+                tables[i]
+                    .evaluate(&cx, &wheel_pose, pose.roll_rad, scratch)
+                    .is_some()
+            }
+            _ => false,
+        };
+        if !tabulated {
+            strips
+                .evaluate(&self.wheelset, &self.stiffness, &wheel_pose, scratch)
+                .map_err(outside)?;
+        }
         let (pieces, cuts) = (&mut scratch.pieces, &mut scratch.cuts);
         // Beyond MAX_PATCHES the weakest cuts (the lightest pair among equals) are undone.
         while pieces.len() > MAX_PATCHES {
@@ -355,7 +416,7 @@ impl ElasticProfileContact {
 }
 
 #[cfg(test)]
-mod tests_support {
+pub(super) mod tests_support {
     use super::*;
     use crate::profile::track::{centred_offset, s1002_profile, uic60_profile};
 

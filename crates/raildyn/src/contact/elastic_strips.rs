@@ -134,6 +134,11 @@ impl WheelStrips {
         }
     }
 
+    /// Number of points.
+    pub(super) fn len(&self) -> usize {
+        self.points.len()
+    }
+
     /// S of point k, m.
     pub(super) fn s(&self, k: usize) -> f64 {
         self.s0 + k as f64 * STRIP_M
@@ -205,7 +210,7 @@ pub(super) struct Piece {
 }
 
 impl Piece {
-    fn empty(at: f64) -> Self {
+    pub(super) fn empty(at: f64) -> Self {
         Self {
             int: Integrals::default(),
             peak: 0.0,
@@ -291,7 +296,7 @@ impl WheelStrips {
 
     /// Point k at the pose.
     #[inline]
-    fn point(&self, ws: &ProfileWheelset, pose: &WheelPose, k: usize) -> StripPoint {
+    pub(super) fn point(&self, ws: &ProfileWheelset, pose: &WheelPose, k: usize) -> StripPoint {
         let [lateral, bz, dzw] = self.points[k];
         let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
         let side = ws.side(sigma);
@@ -316,7 +321,7 @@ impl WheelStrips {
     }
 
     /// The interpenetration at any S of the wheel (not a strip point), m.
-    fn h_at(&self, ws: &ProfileWheelset, pose: &WheelPose, s: f64) -> Option<f64> {
+    pub(super) fn h_at(&self, ws: &ProfileWheelset, pose: &WheelPose, s: f64) -> Option<f64> {
         let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
         let side = ws.side(sigma);
         let zw = side.wheel.height(s)?;
@@ -483,7 +488,7 @@ impl WheelStrips {
 
     /// The wet stretches of the points k0..=k1 into `segments` (cut at every valley).
     #[allow(clippy::too_many_arguments)]
-    fn walk(
+    pub(super) fn walk(
         &self,
         ws: &ProfileWheelset,
         pose: &WheelPose,

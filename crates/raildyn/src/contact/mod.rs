@@ -15,6 +15,7 @@ pub mod conicity;
 pub mod elastic;
 mod elastic_interval;
 mod elastic_strips;
+mod elastic_table;
 pub mod flange;
 mod profile_gap;
 mod profile_roll;

@@ -173,11 +173,12 @@ pub fn strip_stiffness(config: &Config) -> Result<StripStiffness, ContactError> 
 
 /// The elastic multi-point contact of the config's profiles.
 pub fn elastic_contact(config: &Config) -> Result<ElasticProfileContact, ContactError> {
-    ElasticProfileContact::new(
+    Ok(ElasticProfileContact::new(
         profile_wheelset(config)?,
         strip_stiffness(config)?,
         config.contact.penetration_reduction,
-    )
+    )?
+    .tabulated(config.contact.elastic_table))
 }
 
 /// The contact geometry of `contact.model` and, where `contact.normal` makes it elastic, the
@@ -189,11 +190,14 @@ pub fn contact_models(config: &Config) -> Result<Geometries, ContactError> {
     let ws = profile_wheelset(config)?;
     let table: Arc<dyn ContactGeometry> = Arc::new(table_of(config, &ws)?);
     let elastic = if config.contact.is_elastic() {
-        Some(Arc::new(ElasticProfileContact::new(
-            ws,
-            strip_stiffness(config)?,
-            config.contact.penetration_reduction,
-        )?))
+        Some(Arc::new(
+            ElasticProfileContact::new(
+                ws,
+                strip_stiffness(config)?,
+                config.contact.penetration_reduction,
+            )?
+            .tabulated(config.contact.elastic_table),
+        ))
     } else {
         None
     };
