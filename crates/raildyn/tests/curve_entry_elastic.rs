@@ -17,15 +17,17 @@ use raildyn::vehicle::layout::TrackLayout;
 /// curving: the bogie's and the wheelsets' y within 1 % or 0.05 mm, their yaws within 1 % or
 /// 5 µrad, as `tests/curve_entry.rs` holds the rigid contact.
 fn assert_settles(radius: f64) {
-    assert_settles_on(radius, 0.0);
+    assert_settles_on(radius, 0.0, false);
 }
 
 /// [`assert_settles`] on a track whose gauge is `widening` wider than the nominal all along
 /// (an irregularity file's `gauge_m`), against steady curving with `track.gauge_m` widened as
-/// much.
-fn assert_settles_on(radius: f64, widening: f64) {
+/// much; the time domain's contact from the table where `table` (`contact.elastic_table`;
+/// steady curving keeps the direct search).
+fn assert_settles_on(radius: f64, widening: f64, table: bool) {
     let mut c = Config::default();
     c.contact.model = ContactModel::Profiles;
+    c.contact.elastic_table = table;
     c.creep.law = CreepLawName::Polach;
     // The body laterally free of the frame, as steady curving takes it (tests/curve_entry.rs).
     c.secondary.lateral_stiffness_n_m = 0.0;
@@ -130,6 +132,14 @@ fn a_curve_entry_on_profiles_settles_on_the_elastic_steady_curving_at_300_m() {
     assert_settles(300.0);
 }
 
+/// The same entries with the time domain's contact from the table (docs/model.md §12.9)
+/// against steady curving by the direct search, to the 1 % or 0.05 mm.
+#[test]
+fn a_curve_entry_with_the_tabulated_contact_settles_on_steady_curving() {
+    assert_settles_on(1000.0, 0.0, true);
+    assert_settles_on(300.0, 0.0, true);
+}
+
 /// A gauge 4 mm wide all along (each rail 2 mm outward) in the time domain ends where the time
 /// domain ends on a track built 4 mm wider (`track.gauge_m` 1.439 m), and near where steady
 /// curving puts the bogie on it: measured leading wheelset −5.6371 against −5.6353 mm, yaw
@@ -137,5 +147,5 @@ fn a_curve_entry_on_profiles_settles_on_the_elastic_steady_curving_at_300_m() {
 /// track, not the gauge's: docs/VALIDATION.md).
 #[test]
 fn a_wide_gauge_in_the_time_domain_is_a_wide_track_in_steady_curving() {
-    assert_settles_on(1000.0, 0.004);
+    assert_settles_on(1000.0, 0.004, false);
 }

@@ -109,13 +109,15 @@ pub struct Contact {
     /// virtual-penetration methods of non-Hertzian contact take about 0.55 for the patch's
     /// shape (Kik & Piotrowski 2008). Default 1.
     pub penetration_reduction: f64,
-    /// Whether the elastic contact is evaluated from a table over each wheel's lateral
-    /// position, with the penetration at run time (`true`: 0.2–0.4 µs a wheel, the time domain
-    /// 5–6× faster), or by the direct strip search at every evaluation (`false`, default: 2–6
-    /// µs). Poses outside the table, and the table's cells that disagree with the direct
-    /// search, use the direct search either way. Not yet the default: its hand-overs to the
-    /// direct search are steps of up to a few 1e-3 of a patch's load, which two runs of the
-    /// test suite did not get through (docs/model.md §12.9).
+    /// Whether the time domain evaluates the elastic contact from a table over each wheel's
+    /// lateral position, with the penetration at run time (`true`: 0.2–0.4 µs a wheel, the
+    /// time domain 5–6× faster), or by the direct strip search at every evaluation (`false`,
+    /// default: 2–6 µs). Poses outside the table (among them rolls more than 2 mrad from the
+    /// rigid contact's, as on a gauge 4 mm wide) and the table's cells that disagree with the
+    /// direct search use the direct search either way; steady curving, which balances its
+    /// bodies to 1e-9, and `raildyn contact` always do. Not yet the default: its hand-overs to
+    /// the direct search are steps of 4e-4 of a wheel's load within 2 mrad of the rigid roll
+    /// and of about 1 % at 2 mrad (docs/model.md §12.9).
     pub elastic_table: bool,
     /// Whether the analytic models (two arcs, cone) have a flange: `true` (default) gives them
     /// one at `flangeway_clearance_m` with the flank angle `flange_angle_rad`; `false` keeps the

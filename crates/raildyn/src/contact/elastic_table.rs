@@ -378,8 +378,10 @@ fn align(a: &NodeView<'_>, b: &NodeView<'_>) -> (Tracks, usize) {
     (out, k)
 }
 
-/// A minimum or maximum along u_O at `t`: the cubic through both nodes' values and slopes
-/// (one node's value where the other has none).
+/// A minimum or maximum along u_O at `t`: the cubic through both nodes' values and slopes;
+/// where one node has none, the other's line (a basin born or gone inside the cell: whether it
+/// is wet decides whether the cell's interpolation holds, and its minimum moves with the
+/// rail's slope under it, as on the flange at 2.7 per unit of `u_O`).
 fn along(x: Option<(f64, f64)>, y: Option<(f64, f64)>, t: f64) -> Option<f64> {
     match (x, y) {
         (Some((g0, m0)), Some((g1, m1))) => {
@@ -391,7 +393,8 @@ fn along(x: Option<(f64, f64)>, y: Option<(f64, f64)>, t: f64) -> Option<f64> {
                     + m1 * NODE_M * (t3 - t2),
             )
         }
-        (Some((g, _)), None) | (None, Some((g, _))) => Some(g),
+        (Some((g, m)), None) => Some(g + m * NODE_M * t),
+        (None, Some((g, m))) => Some(g - m * NODE_M * (1.0 - t)),
         (None, None) => None,
     }
 }

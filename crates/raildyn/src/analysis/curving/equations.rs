@@ -270,8 +270,12 @@ impl Equations<'_> {
             None => {
                 let mut gaps = self.gaps.borrow_mut();
                 [
-                    elastic.wheel(1.0, &pose, &mut gaps).map_err(geometry)?,
-                    elastic.wheel(-1.0, &pose, &mut gaps).map_err(geometry)?,
+                    elastic
+                        .wheel_direct(1.0, &pose, &mut gaps)
+                        .map_err(geometry)?,
+                    elastic
+                        .wheel_direct(-1.0, &pose, &mut gaps)
+                        .map_err(geometry)?,
                 ]
             }
         };
