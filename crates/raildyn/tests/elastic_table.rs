@@ -58,10 +58,16 @@ fn the_table_agrees_with_the_direct_search() {
                 for dr in [-1e-4, 0.0, 1e-4] {
                     let p = pose(&direct, y, sink, dr);
                     for sigma in [1.0, -1.0] {
-                        let a = direct.wheel(sigma, &p, &mut s).unwrap();
+                        // Poses the profiles do not describe (a wheel sunk to a profile's end)
+                        // are the direct search's error, and the table's.
+                        let Ok(a) = direct.wheel(sigma, &p, &mut s) else {
+                            assert!(table.wheel(sigma, &p, &mut s).is_err());
+                            continue;
+                        };
                         let b = table.wheel(sigma, &p, &mut s).unwrap();
                         let (na, nb) = (a.normal_force_n(), b.normal_force_n());
-                        load = load.max((na - nb).abs() / na.max(5e3));
+                        let e = (na - nb).abs() / na.max(5e3);
+                        load = load.max(e);
                         if na > 5e3 {
                             let (x, z) = (main_patch(&a), main_patch(&b));
                             angle = angle.max((x.0 - z.0).abs());
@@ -129,4 +135,32 @@ fn the_table_does_not_depend_on_the_order_of_its_calls() {
         later.wheel(-1.0, &q, &mut s).unwrap();
     }
     assert_eq!(a, later.wheel(1.0, &p, &mut s).unwrap());
+}
+
+/// Away from the rigid roll (a wide gauge, a wheel unloading), where the table blends its roll
+/// layers: 0.5–2.5 mrad off the rigid roll at 1:40, over ±6 mm, 10–40 µm deep, each wheel's
+/// normal force within 1.5 % of the direct search's (of 5 kN where it carries less).
+#[test]
+fn the_table_holds_away_from_the_rigid_roll() {
+    let (direct, table) = (contact("1:40", false), contact("1:40", true));
+    let mut s = ElasticScratch::default();
+    let mut load: f64 = 0.0;
+    for dr in [-2.5e-3, -1.5e-3, -7e-4, 5e-4, 1.2e-3, 2.1e-3] {
+        for i in -81..=81 {
+            let y = i as f64 * 7.37e-5;
+            for sink in [1e-5, 4e-5] {
+                let p = pose(&direct, y, sink, dr);
+                for sigma in [1.0, -1.0] {
+                    let Ok(a) = direct.wheel(sigma, &p, &mut s) else {
+                        continue;
+                    };
+                    let b = table.wheel(sigma, &p, &mut s).unwrap();
+                    let (na, nb) = (a.normal_force_n(), b.normal_force_n());
+                    load = load.max((na - nb).abs() / na.max(5e3));
+                }
+            }
+        }
+    }
+    println!("load within {load:.2e}");
+    assert!(load < 0.015, "load off by {load}");
 }

@@ -110,14 +110,12 @@ pub struct Contact {
     /// shape (Kik & Piotrowski 2008). Default 1.
     pub penetration_reduction: f64,
     /// Whether the time domain evaluates the elastic contact from a table over each wheel's
-    /// lateral position, with the penetration at run time (`true`: 0.2–0.4 µs a wheel, the
-    /// time domain 5–6× faster), or by the direct strip search at every evaluation (`false`,
-    /// default: 2–6 µs). Poses outside the table (among them rolls more than 2 mrad from the
-    /// rigid contact's, as on a gauge 4 mm wide) and the table's cells that disagree with the
-    /// direct search use the direct search either way; steady curving, which balances its
-    /// bodies to 1e-9, and `raildyn contact` always do. Not yet the default: its hand-overs to
-    /// the direct search are steps of 4e-4 of a wheel's load within 2 mrad of the rigid roll
-    /// and of about 1 % at 2 mrad (docs/model.md §12.9).
+    /// lateral position and roll, with the penetration at run time (`true`, default: 0.2–0.4 µs
+    /// a wheel, the time domain 3–6× faster), or by the direct strip search at every evaluation
+    /// (`false`: 2–6 µs). Poses outside the table and its cells that disagree with the direct
+    /// search use the direct search either way, with a step of about 4e-4 of a wheel's load
+    /// where they hand over; steady curving, which balances its bodies to 1e-9, and
+    /// `raildyn contact` always use the direct search (docs/model.md §12.9).
     pub elastic_table: bool,
     /// Whether the analytic models (two arcs, cone) have a flange: `true` (default) gives them
     /// one at `flangeway_clearance_m` with the flank angle `flange_angle_rad`; `false` keeps the
@@ -180,7 +178,7 @@ impl Default for Contact {
             rail_profile_smoothing_m: None,
             normal: NormalContact::Auto,
             penetration_reduction: 1.0,
-            elastic_table: false,
+            elastic_table: true,
             flange: true,
             flange_angle_rad: 70.0f64.to_radians(),
         }

@@ -361,7 +361,10 @@ impl ElasticProfileContact {
         // Hertz for the load-weighted mean curvatures: A in the wheel's rolling curvature (the
         // rail's is zero), B split as the wheel's lateral curvature at the point and the rest.
         if let Some(k) = contact.curvatures.as_mut() {
+            // B no smaller than MIN_CURVATURE_RATIO·A, as each strip takes it (the table's
+            // interpolated integrals of a nearly empty patch can miss it by rounding).
             let (a, b) = (int.a / int.load, int.b / int.load);
+            let b = b.max(MIN_CURVATURE_RATIO * a);
             k.wheel_rolling_per_m = 2.0 * a;
             k.rail_lateral_per_m = 2.0 * b - k.wheel_lateral_per_m;
         }

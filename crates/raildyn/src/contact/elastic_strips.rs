@@ -242,6 +242,9 @@ pub struct ElasticScratch {
     pub(super) pieces: Vec<Piece>,
     /// Cut weight between piece i and i + 1 (1: separate).
     pub(super) cuts: Vec<f64>,
+    /// A second set of both, for the table's blend of two roll layers.
+    pub(super) pieces_b: Vec<Piece>,
+    pub(super) cuts_b: Vec<f64>,
 }
 
 /// Why an evaluation failed.
@@ -394,6 +397,7 @@ impl WheelStrips {
             segments,
             pieces,
             cuts,
+            ..
         } = scratch;
         self.wet_ranges(pose, ws.r_ref, ranges);
         points.resize(self.points.len(), StripPoint::default());

@@ -1,28 +1,28 @@
-//! The elastic contact tabulated: one wheel's strip integrals over the lateral position of its
-//! profile, with the wheel's height — the penetration — a runtime quantity (docs/model.md
-//! §12.9).
+//! The elastic contact tabulated: one wheel's strip integrals over the lateral position and the
+//! roll of its profile, with the wheel's height — the penetration — a runtime quantity
+//! (docs/model.md §12.9).
 //!
 //! A wheel's pose relative to its rail is the position of its profile's origin (the tape
 //! circle point, `S = 0`) — lateral `u_O`, vertical `v_O` in the rail's frame — and the roll ψ
-//! that turns the profile about it. The table's nodes lie along `u_O`, [`NODE_M`] apart, each at
-//! the rigid contact's roll there. At a node the gap `G(S)` of the profile above its rail (the
-//! vertical interpenetration at level `L = −v_O` is `h = (L − G)·ρ`) falls into basins: the
-//! stretches between the local maxima of G, each around one minimum `G_b`. For each basin the
-//! strip method's integrals (`contact::elastic_strips`: load, moment, the normal's components,
-//! the curvatures' weights, the wet extent) are sampled at depths `d = L − G_b` from 0 to
-//! [`DEPTH_MAX_M`] at `d_k = d_max·(k/K)²` and interpolated by a cubic in `√d` (exact where the
-//! basin is a paraboloid: Hertz's `N ∝ d^{3/2}` is a cubic in `√d`). A second layer at the roll
-//! `ψ + `[`ROLL_STEP_RAD`] gives each sample's and each `G_b`'s derivative in ψ: the runtime
-//! roll enters to first order about the node's.
+//! that turns the profile about it. The table's nodes lie along `u_O`, [`NODE_M`] apart, in
+//! layers [`ROLL_LAYER_RAD`] apart about the rigid contact's roll there. At a node the gap
+//! `G(S)` of the profile above its rail (the vertical interpenetration at level `L = −v_O` is
+//! `h = (L − G)·ρ`) falls into basins: the stretches between the local maxima of G, each around
+//! one minimum `G_b`. For each basin the strip method's integrals (`contact::elastic_strips`:
+//! load, moment, the normal's components, the curvatures' weights, the wet extent) are sampled
+//! at depths `d = L − G_b` from 0 to [`DEPTH_MAX_M`] at `d_k = d_max·(k/K)²` and interpolated by
+//! a cubic in `√d` (exact where the basin is a paraboloid: Hertz's `N ∝ d^{3/2}` is a cubic in
+//! `√d`). A second evaluation at the roll `ψ + ROLL_STEP_RAD` gives each sample's and each
+//! `G_b`'s derivative in ψ: the runtime roll enters to first order about its layer's.
 //!
-//! Between two nodes the basins are matched along S and each matched pair's integrals are
-//! interpolated linearly in `u_O`, the cuts between the patches likewise: continuous in the pose.
-//! Integrals add, so the wheel's total load is the linear interpolation of the nodes' totals
-//! whichever basins match. Nodes are built on first use (a node is a pure function of its
-//! index: the result does not depend on the order of the calls). Where a pose leaves the table
-//! — beyond its nodes, a roll more than [`ROLL_RANGE_RAD`] from a node's, a basin deeper than
-//! its samples (a profile's end, or `d > d_max`) — the evaluation returns `None` and the caller
-//! uses the direct strip search.
+//! Between two nodes the basins are matched along S into tracks; a track's minimum and maximum
+//! follow the cubic through the nodes' values and slopes, its integrals are taken at the same
+//! depth below that minimum on both nodes and interpolated linearly; between two layers the
+//! patches are blended. Continuous in the pose. Nodes are built on first use (a node is a pure
+//! function of its index: the result does not depend on the order of the calls). Where a pose
+//! leaves the table — beyond its nodes or layers, a basin deeper than its samples (a profile's
+//! end, or `d > d_max`), a wet basin on one node only, a cell that disagrees with the direct
+//! search — the evaluation returns `None` and the caller uses the direct strip search.
 
 use super::elastic_strips::{
     CUT_FROM, CUT_FULL, ElasticScratch, Integrals, Piece, WheelPose, WheelStrips,
@@ -32,6 +32,7 @@ use super::strip_stiffness::StripStiffness;
 use std::sync::OnceLock;
 
 mod build;
+mod check;
 
 /// Spacing of the nodes along `u_O`, m: 0.1 mm, the rigid table's spacing.
 pub const NODE_M: f64 = 1e-4;
@@ -45,6 +46,14 @@ pub const DEPTH_MAX_M: f64 = 6e-4;
 pub const ROLL_RANGE_RAD: f64 = 2e-3;
 /// The roll step of the derivative layer, rad.
 const ROLL_STEP_RAD: f64 = 1e-4;
+/// Layers of nodes either side of the rigid roll, [`ROLL_LAYER_RAD`] apart: a pose more than
+/// a quarter layer from one is the blend of the two nearest (docs/model.md §12.9).
+const ROLL_LAYERS_HALF: usize = 4;
+const ROLL_LAYERS: usize = 2 * ROLL_LAYERS_HALF + 1;
+/// Spacing of the roll layers, rad: 1 mrad (a first-order expansion in the roll from one node
+/// errs by 1.4 % of a wheel's load at 2 mrad on S1002/60E1, by about a sixteenth of it at a
+/// half layer).
+pub const ROLL_LAYER_RAD: f64 = 1e-3;
 /// The nodes reach this far either side of the centred position, m.
 const NODE_RANGE_M: f64 = 0.025;
 /// Basins per node at most: beyond, the shallowest maxima between them are dropped.
@@ -88,9 +97,12 @@ pub(super) struct WheelTable {
     sigma: f64,
     /// `u_O` of node 0, m.
     u_first: f64,
+    /// The rigid contact's roll at each `u_O` of the nodes (on first use).
+    rigid: Vec<OnceLock<Option<f64>>>,
+    /// Node j of layer k at `j·ROLL_LAYERS + k`.
     nodes: Vec<OnceLock<Option<Node>>>,
-    /// Per cell (nodes j, j + 1): whether its interpolation agrees with the direct search at
-    /// its middle (checked on first use).
+    /// Per cell (nodes j, j + 1 of a layer, indexed as its node j): whether its interpolation
+    /// agrees with the direct search (checked on first use).
     cells: Vec<OnceLock<bool>>,
 }
 
@@ -131,19 +143,36 @@ impl WheelTable {
         // u_O of the centred wheelset: e_w − Y_r.
         let u_centre = ws.e_w - ws.side(sigma).y_rail;
         let half = (NODE_RANGE_M / NODE_M).round() as usize;
+        let columns = 2 * half + 1;
         Self {
             sigma,
             u_first: u_centre - half as f64 * NODE_M,
-            nodes: (0..=2 * half).map(|_| OnceLock::new()).collect(),
-            cells: (0..2 * half).map(|_| OnceLock::new()).collect(),
+            rigid: (0..columns).map(|_| OnceLock::new()).collect(),
+            nodes: (0..columns * ROLL_LAYERS)
+                .map(|_| OnceLock::new())
+                .collect(),
+            cells: (0..columns * ROLL_LAYERS)
+                .map(|_| OnceLock::new())
+                .collect(),
         }
     }
 
-    /// Node j, built on first use.
-    fn node(&self, cx: &Context<'_>, j: usize) -> Option<&Node> {
+    /// The rigid roll at node column j.
+    fn rigid_roll(&self, cx: &Context<'_>, j: usize) -> Option<f64> {
         let u = self.u_first + j as f64 * NODE_M;
-        self.nodes[j]
-            .get_or_init(|| build::build_node(cx, self.sigma, u))
+        *self.rigid[j].get_or_init(|| build::rigid_roll(cx.ws, self.sigma, u))
+    }
+
+    /// Node j of layer k (0 … ROLL_LAYERS − 1, the rigid roll's at ROLL_LAYERS_HALF), built on
+    /// first use.
+    fn node(&self, cx: &Context<'_>, j: usize, k: usize) -> Option<&Node> {
+        let u = self.u_first + j as f64 * NODE_M;
+        let offset = (k as f64 - ROLL_LAYERS_HALF as f64) * ROLL_LAYER_RAD;
+        self.nodes[j * ROLL_LAYERS + k]
+            .get_or_init(|| {
+                let roll = self.rigid_roll(cx, j)? + offset;
+                build::build_node(cx, self.sigma, u, roll)
+            })
             .as_ref()
     }
 
@@ -164,8 +193,43 @@ impl WheelTable {
         let j = x.floor() as usize;
         let t = x - j as f64;
         let level = -v_o;
-        let (na, nb) = (self.node(cx, j)?, self.node(cx, j + 1)?);
-        if !*self.cells[j].get_or_init(|| self.cell_agrees(cx, j, na, nb)) {
+        // The layer (in layers from the rigid roll, interpolated between the nodes) and the
+        // blend with the next one past a quarter layer.
+        let rigid = (1.0 - t) * self.rigid_roll(cx, j)? + t * self.rigid_roll(cx, j + 1)?;
+        let kappa = (roll - rigid) / ROLL_LAYER_RAD;
+        let near = kappa.round();
+        if near.abs() > ROLL_LAYERS_HALF as f64 {
+            return None;
+        }
+        let k = (near + ROLL_LAYERS_HALF as f64) as usize;
+        let frac = kappa - near;
+        let w = ((frac.abs() - 0.25) / 0.5).clamp(0.0, 0.5);
+        let other = if frac > 0.0 { k + 1 } else { k.wrapping_sub(1) };
+        if w == 0.0 || other >= ROLL_LAYERS {
+            return self.layer(cx, j, k, t, level, roll, scratch);
+        }
+        self.layer(cx, j, other, t, level, roll, scratch)?;
+        std::mem::swap(&mut scratch.pieces, &mut scratch.pieces_b);
+        std::mem::swap(&mut scratch.cuts, &mut scratch.cuts_b);
+        self.layer(cx, j, k, t, level, roll, scratch)?;
+        blend(scratch, w);
+        Some(())
+    }
+
+    /// The pieces of layer k's cell j at `t`, level `level`, roll `roll` into `scratch`.
+    #[allow(clippy::too_many_arguments)]
+    fn layer(
+        &self,
+        cx: &Context<'_>,
+        j: usize,
+        k: usize,
+        t: f64,
+        level: f64,
+        roll: f64,
+        scratch: &mut ElasticScratch,
+    ) -> Option<()> {
+        let (na, nb) = (self.node(cx, j, k)?, self.node(cx, j + 1, k)?);
+        if !*self.cells[j * ROLL_LAYERS + k].get_or_init(|| self.cell_agrees(cx, j, na, nb)) {
             return None;
         }
         let a = NodeView::at(na, roll)?;
@@ -173,60 +237,44 @@ impl WheelTable {
         let (tracks, n) = align(&a, &b);
         pieces(&a, &b, &tracks[..n], t, level, cx.reduction, scratch)
     }
+}
 
-    /// Whether cell j's interpolation at its middle (the nodes' mean roll) agrees with the
-    /// direct search at depths from 2 µm to 0.3 mm below the lower node's deepest minimum:
-    /// the load within [`CELL_LOAD_TOLERANCE`] (and 20 N), its centre along S within
-    /// [`CELL_POSITION_TOLERANCE_M`]. A cell where the basins change faster than the nodes
-    /// resolve (a conformal stretch where the minimum runs along the wheel) fails and is
-    /// evaluated directly.
-    fn cell_agrees(&self, cx: &Context<'_>, j: usize, na: &Node, nb: &Node) -> bool {
-        let mut st = ElasticScratch::default();
-        let sums = |st: &ElasticScratch| {
-            st.pieces
-                .iter()
-                .fold((0.0, 0.0), |(l, m), p| (l + p.int.load, m + p.int.moment))
-        };
-        for t in [0.25, 0.5, 0.75] {
-            let roll = (1.0 - t) * na.roll + t * nb.roll;
-            let u = self.u_first + (j as f64 + t) * NODE_M;
-            let (Some(a), Some(b)) = (NodeView::at(na, roll), NodeView::at(nb, roll)) else {
-                return false;
-            };
-            let (tracks, n) = align(&a, &b);
-            let tracks = &tracks[..n];
-            let deepest = (0..n)
-                .filter_map(|k| track_minimum(&a, &b, tracks[k], t))
-                .fold(f64::INFINITY, f64::min);
-            let pose = pose_at(cx.ws, self.sigma, u, roll, cx.reduction);
-            for d in [2e-6, 1e-5, 4e-5, 1.2e-4, 3e-4] {
-                let level = deepest + d;
-                if pieces(&a, &b, tracks, t, level, cx.reduction, &mut st).is_none() {
-                    continue;
-                }
-                let (lt, mt) = sums(&st);
-                let at = WheelPose {
-                    height: pose.height - level,
-                    ..pose
-                };
-                if cx
-                    .strips
-                    .evaluate(cx.ws, cx.stiffness, &at, &mut st)
-                    .is_err()
-                {
-                    continue;
-                }
-                let (ld, md) = sums(&st);
-                let centre = |l: f64, m: f64| if l > 0.0 { m / l } else { 0.0 };
-                if (lt - ld).abs() > CELL_LOAD_TOLERANCE * ld + 20.0
-                    || (ld > 1e3
-                        && (centre(lt, mt) - centre(ld, md)).abs() > CELL_POSITION_TOLERANCE_M)
-                {
-                    return false;
-                }
-            }
-        }
-        true
+/// The pieces in `scratch` (the nearer layer's) blended with weight `w` with those in its
+/// `pieces_b` (the other layer's), each expanded to the runtime roll from its own: piece by
+/// piece where both have the same pieces (their centres within [`MATCH_GAP_M`]), else the
+/// nearer layer's alone.
+fn blend(scratch: &mut ElasticScratch, w: f64) {
+    let ElasticScratch {
+        pieces,
+        cuts,
+        pieces_b,
+        cuts_b,
+        ..
+    } = scratch;
+    let centre = |p: &Piece| p.int.moment / p.int.load;
+    if pieces.len() != pieces_b.len()
+        || pieces
+            .iter()
+            .zip(pieces_b.iter())
+            .any(|(a, b)| (centre(a) - centre(b)).abs() >= MATCH_GAP_M)
+    {
+        return;
+    }
+    let mix = |a: f64, b: f64| (1.0 - w) * a + w * b;
+    for (a, b) in pieces.iter_mut().zip(pieces_b.iter()) {
+        let (x, y) = (&mut a.int, &b.int);
+        x.load = mix(x.load, y.load);
+        x.moment = mix(x.moment, y.moment);
+        x.sin = mix(x.sin, y.sin);
+        x.cos = mix(x.cos, y.cos);
+        x.a = mix(x.a, y.a);
+        x.b = mix(x.b, y.b);
+        a.peak = mix(a.peak, b.peak);
+        a.from = mix(a.from, b.from);
+        a.to = mix(a.to, b.to);
+    }
+    for (a, b) in cuts.iter_mut().zip(cuts_b.iter()) {
+        *a = mix(*a, *b);
     }
 }
 
@@ -475,6 +523,7 @@ fn pieces(
         let zero = [0.0; 8];
         let (xa, xb) = (sa.unwrap_or(zero), sb.unwrap_or(zero));
         let lin = |q: usize| (1.0 - t) * xa[q] + t * xb[q];
+        let extent = |q: usize| mix(sa.map(|s| s[q]), sb.map(|s| s[q])).unwrap_or(0.0);
         let int = Integrals {
             load: lin(0),
             moment: lin(1),
@@ -486,12 +535,18 @@ fn pieces(
         if int.load.is_nan() || int.load <= 0.0 {
             continue;
         }
-        let extent = |q: usize| mix(sa.map(|s| s[q]), sb.map(|s| s[q])).unwrap_or(0.0);
+        // A centre outside the patch's extent (interpolated integrals of a nearly empty
+        // patch): the direct search.
+        let (from, to) = (extent(6), extent(7));
+        let centre = int.moment / int.load;
+        if !(centre >= from - MATCH_GAP_M && centre <= to + MATCH_GAP_M) {
+            return None;
+        }
         let piece = Piece {
             int,
             peak,
-            from: extent(6),
-            to: extent(7),
+            from,
+            to,
         };
         match pieces.last_mut() {
             Some(prev) if pending == 0.0 => *prev = prev.merged(&piece),

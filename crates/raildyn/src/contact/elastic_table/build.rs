@@ -29,7 +29,7 @@ struct RawBasin {
 
 /// The rigid contact's roll where wheel σ's origin lies at `u_o`: `None` where the profiles do
 /// not touch.
-fn rigid_roll(ws: &ProfileWheelset, sigma: f64, u_o: f64) -> Option<f64> {
+pub(super) fn rigid_roll(ws: &ProfileWheelset, sigma: f64, u_o: f64) -> Option<f64> {
     let side = ws.side(sigma);
     // u_O(y) = σ·y − Y_r + e_w·cos ψ + σ·r0·sin ψ, ψ the rigid roll at y: secant on y.
     let f = |y: f64| -> Option<(f64, f64)> {
@@ -57,8 +57,8 @@ fn rigid_roll(ws: &ProfileWheelset, sigma: f64, u_o: f64) -> Option<f64> {
     Some(roll)
 }
 
-pub(super) fn build_node(cx: &Context<'_>, sigma: f64, u_o: f64) -> Option<Node> {
-    let roll = rigid_roll(cx.ws, sigma, u_o)?;
+/// The node of wheel σ with its origin at `u_o` at roll `roll`.
+pub(super) fn build_node(cx: &Context<'_>, sigma: f64, u_o: f64, roll: f64) -> Option<Node> {
     let l0 = layer(cx, sigma, u_o, roll);
     let l1 = layer(cx, sigma, u_o, roll + ROLL_STEP_RAD);
     let matched = l0.basins.len() == l1.basins.len()

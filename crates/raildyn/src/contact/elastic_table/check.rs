@@ -1,0 +1,65 @@
+//! The check of a cell of the elastic contact's table (`contact::elastic_table`) against the
+//! direct search, on the cell's first use.
+
+use super::{
+    CELL_LOAD_TOLERANCE, CELL_POSITION_TOLERANCE_M, Context, NODE_M, Node, NodeView, WheelTable,
+    align, pieces, pose_at, track_minimum,
+};
+use crate::contact::elastic_strips::{ElasticScratch, WheelPose};
+
+impl WheelTable {
+    /// Whether cell j's interpolation at its middle (the nodes' mean roll) agrees with the
+    /// direct search at depths from 2 µm to 0.3 mm below the lower node's deepest minimum:
+    /// the load within [`CELL_LOAD_TOLERANCE`] (and 20 N), its centre along S within
+    /// [`CELL_POSITION_TOLERANCE_M`]. A cell where the basins change faster than the nodes
+    /// resolve (a conformal stretch where the minimum runs along the wheel) fails and is
+    /// evaluated directly.
+    pub(super) fn cell_agrees(&self, cx: &Context<'_>, j: usize, na: &Node, nb: &Node) -> bool {
+        let mut st = ElasticScratch::default();
+        let sums = |st: &ElasticScratch| {
+            st.pieces
+                .iter()
+                .fold((0.0, 0.0), |(l, m), p| (l + p.int.load, m + p.int.moment))
+        };
+        for t in [0.25, 0.5, 0.75] {
+            let roll = (1.0 - t) * na.roll + t * nb.roll;
+            let u = self.u_first + (j as f64 + t) * NODE_M;
+            let (Some(a), Some(b)) = (NodeView::at(na, roll), NodeView::at(nb, roll)) else {
+                return false;
+            };
+            let (tracks, n) = align(&a, &b);
+            let tracks = &tracks[..n];
+            let deepest = (0..n)
+                .filter_map(|k| track_minimum(&a, &b, tracks[k], t))
+                .fold(f64::INFINITY, f64::min);
+            let pose = pose_at(cx.ws, self.sigma, u, roll, cx.reduction);
+            for d in [2e-6, 1e-5, 4e-5, 1.2e-4, 3e-4] {
+                let level = deepest + d;
+                if pieces(&a, &b, tracks, t, level, cx.reduction, &mut st).is_none() {
+                    continue;
+                }
+                let (lt, mt) = sums(&st);
+                let at = WheelPose {
+                    height: pose.height - level,
+                    ..pose
+                };
+                if cx
+                    .strips
+                    .evaluate(cx.ws, cx.stiffness, &at, &mut st)
+                    .is_err()
+                {
+                    continue;
+                }
+                let (ld, md) = sums(&st);
+                let centre = |l: f64, m: f64| if l > 0.0 { m / l } else { 0.0 };
+                if (lt - ld).abs() > CELL_LOAD_TOLERANCE * ld + 20.0
+                    || (ld > 1e3
+                        && (centre(lt, mt) - centre(ld, md)).abs() > CELL_POSITION_TOLERANCE_M)
+                {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+}
