@@ -59,6 +59,7 @@ fn elastic_wheel_direct(b: Bencher, y: f64) {
         &[
             "contact.model=profiles".into(),
             "track.rail_inclination_rad=\"1:40\"".into(),
+            "contact.elastic_table=false".into(),
         ],
     )
     .unwrap();

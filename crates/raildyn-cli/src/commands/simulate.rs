@@ -37,9 +37,10 @@ pub struct Args {
     /// at V, the bogie (frame and two wheelsets, the secondary to a body moving straight) or the
     /// paper's 17-DOF vehicle; the wheelsets by their nonlinear equations, the suspensions linear.
     /// On real profiles (`contact.model=profiles`) the wheelsets run in the elastic multi-point
-    /// contact, their height and roll balancing the load at every step (about 20× the cost of
-    /// the rigid table, which `--set contact.normal=rigid` selects); a wheel lifting off its rail
-    /// stops the run.
+    /// contact, their height and roll balancing the load at every step, the contact from a table
+    /// over each wheel's position and roll (about 4× the cost of the rigid table, which `--set
+    /// contact.normal=rigid` selects; `--set contact.elastic_table=false` evaluates the direct
+    /// search at every step, 3–6× slower); a wheel lifting off its rail stops the run.
     #[arg(long, default_value = "free-wheelset",
           value_parser = ["free-wheelset", "restrained-wheelset", "bogie", "vehicle"])]
     model: String,
