@@ -164,3 +164,30 @@ fn the_table_holds_away_from_the_rigid_roll() {
     println!("load within {load:.2e}");
     assert!(load < 0.015, "load off by {load}");
 }
+
+/// Beyond its nodes (±25 mm of the profile's lateral position) and its roll layers the table
+/// hands the pose to the direct search: the same result or the same error, no panic.
+#[test]
+fn beyond_the_table_the_direct_search_answers() {
+    let (direct, table) = (contact("1:40", false), contact("1:40", true));
+    let mut s = ElasticScratch::default();
+    for y in [-0.04, -0.0251, -0.0249, 0.0249, 0.0251, 0.04] {
+        for roll in [-0.02, 0.0, 0.006, 0.02] {
+            for z in [-1e-3, -1e-4, 0.0, 1e-3] {
+                let p = WheelsetPose {
+                    y_m: y,
+                    z_m: z,
+                    roll_rad: roll,
+                    yaw_rad: 0.0,
+                };
+                for sigma in [1.0, -1.0] {
+                    let (a, b) = (
+                        direct.wheel(sigma, &p, &mut s),
+                        table.wheel(sigma, &p, &mut s),
+                    );
+                    assert_eq!(a.is_ok(), b.is_ok(), "y {y} roll {roll} z {z} σ {sigma}");
+                }
+            }
+        }
+    }
+}

@@ -114,8 +114,9 @@ pub struct Contact {
     /// a wheel, the time domain 3–6× faster), or by the direct strip search at every evaluation
     /// (`false`: 2–6 µs). Poses outside the table and its cells that disagree with the direct
     /// search use the direct search either way, with a step of about 4e-4 of a wheel's load
-    /// where they hand over; steady curving, which balances its bodies to 1e-9, and
-    /// `raildyn contact` always use the direct search (docs/model.md §12.9).
+    /// where they hand over. Steady curving, which balances its bodies to 1e-9, starts a cold
+    /// solve from the table's equilibrium and ends on the direct search; `raildyn contact`
+    /// always uses the direct search (docs/model.md §12.9).
     pub elastic_table: bool,
     /// Whether the analytic models (two arcs, cone) have a flange: `true` (default) gives them
     /// one at `flangeway_clearance_m` with the flank angle `flange_angle_rad`; `false` keeps the

@@ -187,7 +187,7 @@ impl WheelTable {
     ) -> Option<()> {
         let (u_o, v_o) = origin(cx.ws, pose);
         let x = (u_o - self.u_first) / NODE_M;
-        if !(x >= 0.0 && x < (self.nodes.len() - 1) as f64) {
+        if !(x >= 0.0 && x < (self.rigid.len() - 1) as f64) {
             return None;
         }
         let j = x.floor() as usize;

@@ -147,6 +147,9 @@ pub(super) struct Equations<'a> {
     pub scales: Scales,
     /// Scratch of the elastic contact's gap scans.
     pub gaps: RefCell<crate::contact::elastic::ElasticScratch>,
+    /// The elastic contact from its table (a cold solve's first stage, `curving::solve`)
+    /// instead of the direct search.
+    pub tabulated: bool,
 }
 
 impl Equations<'_> {
@@ -269,13 +272,13 @@ impl Equations<'_> {
             Some([l, r]) => [l.with_yaw(1.0, yaw), r.with_yaw(-1.0, yaw)],
             None => {
                 let mut gaps = self.gaps.borrow_mut();
+                let mut wheel = |sigma| match self.tabulated {
+                    true => elastic.wheel(sigma, &pose, &mut gaps),
+                    false => elastic.wheel_direct(sigma, &pose, &mut gaps),
+                };
                 [
-                    elastic
-                        .wheel_direct(1.0, &pose, &mut gaps)
-                        .map_err(geometry)?,
-                    elastic
-                        .wheel_direct(-1.0, &pose, &mut gaps)
-                        .map_err(geometry)?,
+                    wheel(1.0).map_err(geometry)?,
+                    wheel(-1.0).map_err(geometry)?,
                 ]
             }
         };

@@ -248,12 +248,13 @@ fn solve_direct(
         wheelset_centrifugal_n: -sign * p.wheelset_mass_kg * aq,
         bogie_centrifugal_n: -sign * (p.bogie_mass_kg + p.body_share_kg) * aq,
         scales,
+        tabulated: false,
     };
     let u0 = match warm {
         Some(s) => s.u,
         None => cold_start(model, start, &scales)?,
     };
-    match newton::solve(&equations, u0, &NEWTON) {
+    match newton::solve(&equations, tabulated_start(&equations, warm, u0), &NEWTON) {
         Ok(s) => result::assemble(
             model,
             result::Solved {
@@ -286,6 +287,35 @@ fn solve_direct(
             },
             _ => no_convergence(model, stats.iterations, stats.residual(), &u),
         }),
+    }
+}
+
+/// Where the elastic contact has a table and the solve is cold, its equilibrium from the table
+/// first: the start of the direct search's Newton iterations, which then take one or two
+/// (docs/model.md §12.9). Where the table's iterations end without converging, their last
+/// iterate; where they fail, `u0`.
+fn tabulated_start(
+    equations: &Equations<'_>,
+    warm: Option<&CurvingState>,
+    u0: [f64; N_UNKNOWNS],
+) -> [f64; N_UNKNOWNS] {
+    let tabulated = equations
+        .model
+        .elastic
+        .as_ref()
+        .is_some_and(|e| e.is_tabulated());
+    if warm.is_some() || !tabulated {
+        return u0;
+    }
+    let coarse = Equations {
+        gaps: std::cell::RefCell::new(Default::default()),
+        tabulated: true,
+        ..*equations
+    };
+    match newton::solve(&coarse, u0, &NEWTON) {
+        Ok(s) => s.u,
+        Err(NewtonFailure::MaxIterations { u, .. } | NewtonFailure::LineSearch { u, .. }) => u,
+        Err(_) => u0,
     }
 }
 
