@@ -191,3 +191,27 @@ fn beyond_the_table_the_direct_search_answers() {
         }
     }
 }
+
+/// The determinism on any thread count with the table: the bifurcation runs share one
+/// model's table, its nodes built by whichever thread needs them first; on one thread and on
+/// two, from fresh models, the amplitudes are the same to the bit (S1002/60E1 1:40, Polach,
+/// the bogie from 5 mm for 2 s at 56, 60 and 64 m/s).
+#[test]
+fn the_table_gives_the_same_runs_on_any_thread_count() {
+    use raildyn::analysis::hunting::{self, RunSettings};
+    use raildyn::vehicle::StabilityModel;
+    let run = |threads: usize| {
+        let sets = [
+            "contact.model=profiles".to_string(),
+            "creep.law=polach".to_string(),
+        ];
+        let model = raildyn::model::Model::new(load(None, &sets).unwrap()).unwrap();
+        let settings = RunSettings::new(StabilityModel::Bogie, 5e-3, 2.0);
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| hunting::bifurcation(&model, &settings, &[56.0, 60.0, 64.0]).unwrap())
+    };
+    assert_eq!(run(1), run(2));
+}
