@@ -45,6 +45,17 @@ pub const CUT_FROM: f64 = 0.1;
 /// See [`CUT_FROM`].
 pub const CUT_FULL: f64 = 0.5;
 
+/// The weight of the cut at a valley of interpenetration `hv` between peaks the shallower of
+/// which is `shallower` ([`CUT_FROM`], [`CUT_FULL`]; 0 where the shallower is dry).
+pub(super) fn cut_weight(hv: f64, shallower: f64) -> f64 {
+    if shallower <= 0.0 {
+        return 0.0;
+    }
+    let q = 1.0 - hv / shallower;
+    let t = ((q - CUT_FROM) / (CUT_FULL - CUT_FROM)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
 /// One wheel's fixed points, their blocks and the rail's bins.
 #[derive(Debug, Clone)]
 pub(super) struct WheelStrips {
@@ -420,13 +431,10 @@ impl WheelStrips {
             };
             match valley {
                 Some(hv) => {
-                    let shallower = prev.peak.min(seg.peak);
-                    let w = if prev.int.load <= 0.0 || seg.int.load <= 0.0 || shallower <= 0.0 {
+                    let w = if prev.int.load <= 0.0 || seg.int.load <= 0.0 {
                         0.0
                     } else {
-                        let q = 1.0 - hv / shallower;
-                        let t = ((q - CUT_FROM) / (CUT_FULL - CUT_FROM)).clamp(0.0, 1.0);
-                        t * t * (3.0 - 2.0 * t)
+                        cut_weight(hv, prev.peak.min(seg.peak))
                     };
                     if w == 0.0 {
                         *prev = prev.merged(&seg);

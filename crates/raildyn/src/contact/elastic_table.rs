@@ -24,9 +24,7 @@
 //! end, or `d > d_max`), a wet basin on one node only, a cell that disagrees with the direct
 //! search — the evaluation returns `None` and the caller uses the direct strip search.
 
-use super::elastic_strips::{
-    CUT_FROM, CUT_FULL, ElasticScratch, Integrals, Piece, WheelPose, WheelStrips,
-};
+use super::elastic_strips::{ElasticScratch, Integrals, Piece, WheelPose, WheelStrips, cut_weight};
 use super::profile_wheelset::ProfileWheelset;
 use super::strip_stiffness::StripStiffness;
 use std::sync::OnceLock;
@@ -34,9 +32,11 @@ use std::sync::OnceLock;
 mod build;
 mod check;
 
-/// Spacing of the nodes along `u_O`, m: 0.1 mm, the rigid table's spacing.
+/// Spacing of the nodes along `u_O`, m: 0.1 mm (raildyn's choice: nodes twice as close moved
+/// the table's deviations from the direct search by less than a third, docs/model.md §12.9).
 pub const NODE_M: f64 = 1e-4;
-/// Depth samples per basin beyond `d = 0`.
+/// Depth samples per basin beyond `d = 0` (raildyn's choice: 48 moved the deviations by less
+/// than a third, docs/model.md §12.9).
 pub const DEPTHS: usize = 32;
 /// The deepest sample, m of vertical interpenetration: 0.6 mm, about three times the flange's
 /// vertical interpenetration under 100 kN at 70° (raildyn's choice; deeper poses use the
@@ -44,7 +44,9 @@ pub const DEPTHS: usize = 32;
 pub const DEPTH_MAX_M: f64 = 6e-4;
 /// The roll about a node's beyond which the table defers to the direct search, rad.
 pub const ROLL_RANGE_RAD: f64 = 2e-3;
-/// The roll step of the derivative layer, rad.
+/// The roll step of the derivative layer, rad: a tenth of the rolls the runtime poses take
+/// from their layer, so that the difference is the local derivative (a central difference
+/// over ±0.5 mrad did worse on the conformal tread, whose basins change with the roll).
 const ROLL_STEP_RAD: f64 = 1e-4;
 /// Layers of nodes either side of the rigid roll, [`ROLL_LAYER_RAD`] apart: a pose more than
 /// a quarter layer from one is the blend of the two nearest (docs/model.md §12.9).
@@ -56,9 +58,12 @@ const ROLL_LAYERS: usize = 2 * ROLL_LAYERS_HALF + 1;
 pub const ROLL_LAYER_RAD: f64 = 1e-3;
 /// The nodes reach this far either side of the centred position, m.
 const NODE_RANGE_M: f64 = 0.025;
-/// Basins per node at most: beyond, the shallowest maxima between them are dropped.
+/// Basins per node at most: beyond, the shallowest maxima between them are dropped (tread,
+/// flange root, flange and three to spare for a measured profile's ripples; raildyn's choice).
 const MAX_BASINS: usize = 6;
-/// Basins matched between two nodes: a pair further apart along S than this is two tracks.
+/// Basins matched between two nodes: a pair further apart along S than this is two tracks
+/// (raildyn's choice: a tread minimum moves well under 1 mm per node; at the flange root's
+/// conformal stretch it jumps 6 mm, which must not be matched).
 const MATCH_GAP_M: f64 = 2e-3;
 /// A sample: load, moment, sin, cos, a, b (the strip integrals), wet extent from, to.
 type Sample = [f64; 8];
@@ -278,9 +283,11 @@ fn blend(scratch: &mut ElasticScratch, w: f64) {
     }
 }
 
-/// A cell's load at its middle within this share of the direct search's (and 20 N).
+/// A cell's load within this share of the direct search's (and 20 N) at its check points
+/// (raildyn's choice: half the table's worst deviation elsewhere, docs/model.md §12.9).
 pub const CELL_LOAD_TOLERANCE: f64 = 5e-3;
-/// A cell's load centre along S at its middle within this of the direct search's, m.
+/// A cell's load centre along S within this of the direct search's at its check points, m
+/// (raildyn's choice, the direct search's strip spacing).
 pub const CELL_POSITION_TOLERANCE_M: f64 = 2e-4;
 
 /// A node seen from a roll: its basins' minima and maxima moved to first order in the roll.
@@ -327,17 +334,6 @@ impl<'a> NodeView<'a> {
     fn sample(&self, i: usize, d: f64) -> Option<Sample> {
         self.node.basins[i].sample(d, self.dr)
     }
-}
-
-/// The weight of the cut at a valley of interpenetration `hv` below peaks the shallower of
-/// which is `shallower` (as `WheelStrips::evaluate` weighs it).
-fn cut_weight(hv: f64, shallower: f64) -> f64 {
-    if shallower <= 0.0 {
-        return 0.0;
-    }
-    let q = 1.0 - hv / shallower;
-    let t = ((q - CUT_FROM) / (CUT_FULL - CUT_FROM)).clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
 }
 
 impl Basin {
@@ -475,32 +471,20 @@ fn pieces(
     pieces.clear();
     cuts.clear();
     let idx = |i: u8| (i != u8::MAX).then_some(i as usize);
-    let mix = |x: Option<f64>, y: Option<f64>| match (x, y) {
-        (Some(x), Some(y)) => Some((1.0 - t) * x + t * y),
-        (Some(v), None) | (None, Some(v)) => Some(v),
-        (None, None) => None,
-    };
-    let hermite = |x, y| along(x, y, t);
     // The cut before the next kept track (the largest since the last kept one), and the last
     // track's peak.
     let mut pending: f64 = 0.0;
     let mut last_peak = 0.0;
     for (k, &(ia, ib)) in tracks.iter().enumerate() {
+        let d = level - track_minimum(a, b, (ia, ib), t)?;
         let (ia, ib) = (idx(ia), idx(ib));
-        let g = track_minimum(a, b, (tracks[k].0, tracks[k].1), t)?;
-        let d = level - g;
-        // A wet basin on one node alone (born or gone between the two, or moved too far
-        // along S to be matched): the direct search.
-        if d > 0.0 && (ia.is_none() || ib.is_none()) {
-            return None;
-        }
         let peak = d.max(0.0) * rho;
         if k > 0 {
             let (pa, pb) = (idx(tracks[k - 1].0), idx(tracks[k - 1].1));
             // The maximum between this track and the last, where a node has both.
             let va = pa.zip(ia).map(|(p, _)| (a.valley(p), a.dvalley_du(p)));
             let vb = pb.zip(ib).map(|(p, _)| (b.valley(p), b.dvalley_du(p)));
-            let w = match hermite(va, vb) {
+            let w = match along(va, vb, t) {
                 Some(v) if v.is_finite() && level > v => {
                     cut_weight((level - v) * rho, peak.min(last_peak))
                 }
@@ -512,18 +496,10 @@ fn pieces(
         if d <= 0.0 {
             continue;
         }
-        let sa = match ia {
-            Some(i) => Some(a.sample(i, d)?),
-            None => None,
-        };
-        let sb = match ib {
-            Some(i) => Some(b.sample(i, d)?),
-            None => None,
-        };
-        let zero = [0.0; 8];
-        let (xa, xb) = (sa.unwrap_or(zero), sb.unwrap_or(zero));
+        // A wet basin on one node alone (born or gone between the two, or moved too far
+        // along S to be matched): the direct search.
+        let (xa, xb) = (a.sample(ia?, d)?, b.sample(ib?, d)?);
         let lin = |q: usize| (1.0 - t) * xa[q] + t * xb[q];
-        let extent = |q: usize| mix(sa.map(|s| s[q]), sb.map(|s| s[q])).unwrap_or(0.0);
         let int = Integrals {
             load: lin(0),
             moment: lin(1),
@@ -537,7 +513,7 @@ fn pieces(
         }
         // A centre outside the patch's extent (interpolated integrals of a nearly empty
         // patch): the direct search.
-        let (from, to) = (extent(6), extent(7));
+        let (from, to) = (lin(6), lin(7));
         let centre = int.moment / int.load;
         if !(centre >= from - MATCH_GAP_M && centre <= to + MATCH_GAP_M) {
             return None;

@@ -272,9 +272,12 @@ impl Equations<'_> {
             Some([l, r]) => [l.with_yaw(1.0, yaw), r.with_yaw(-1.0, yaw)],
             None => {
                 let mut gaps = self.gaps.borrow_mut();
-                let mut wheel = |sigma| match self.tabulated {
-                    true => elastic.wheel(sigma, &pose, &mut gaps),
-                    false => elastic.wheel_direct(sigma, &pose, &mut gaps),
+                let mut wheel = |sigma| {
+                    if self.tabulated {
+                        elastic.wheel(sigma, &pose, &mut gaps)
+                    } else {
+                        elastic.wheel_direct(sigma, &pose, &mut gaps)
+                    }
                 };
                 [
                     wheel(1.0).map_err(geometry)?,

@@ -8,9 +8,9 @@ use super::{
 use crate::contact::elastic_strips::{ElasticScratch, WheelPose};
 
 impl WheelTable {
-    /// Whether cell j's interpolation at its middle (the nodes' mean roll) agrees with the
-    /// direct search at depths from 2 µm to 0.3 mm below the lower node's deepest minimum:
-    /// the load within [`CELL_LOAD_TOLERANCE`] (and 20 N), its centre along S within
+    /// Whether cell j's interpolation at its quarter points along `u_O` (at the rolls between
+    /// its nodes' there) agrees with the direct search at depths from 2 µm to 0.3 mm below the
+    /// interpolated deepest minimum: the load within [`CELL_LOAD_TOLERANCE`] (and 20 N), its centre along S within
     /// [`CELL_POSITION_TOLERANCE_M`]. A cell where the basins change faster than the nodes
     /// resolve (a conformal stretch where the minimum runs along the wheel) fails and is
     /// evaluated directly.
