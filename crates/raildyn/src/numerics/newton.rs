@@ -39,6 +39,14 @@ pub trait NewtonSystem<const N: usize> {
     fn floor(&self, _at: &Self::Eval) -> [f64; N] {
         [0.0; N]
     }
+
+    /// Whether Broyden's update ([`NewtonOptions::broyden`]) corrects the Jacobian's entry at
+    /// (`row`, `col`): the entries the system computes exactly (linear couplings) or knows to be
+    /// zero are left alone, and each row's update is spread over its other entries alone
+    /// (Schubert's sparse update). Default: every entry.
+    fn learned(&self, _row: usize, _col: usize) -> bool {
+        true
+    }
 }
 
 /// Options of [`solve`].
@@ -54,6 +62,10 @@ pub struct NewtonOptions {
     /// residual below this fraction of the previous one (`None`: rebuilt every iteration). A
     /// step with a kept Jacobian that does not reduce the residual is retried with a fresh one.
     pub chord_ratio: Option<f64>,
+    /// A kept Jacobian is corrected after each accepted step by Broyden's rank-one update
+    /// `J += (ΔF − J·Δu)·Δuᵀ/(Δuᵀ·Δu)` (Broyden 1965, the "good" update), so that chord steps
+    /// on a nearby system's Jacobian converge superlinearly instead of linearly.
+    pub broyden: bool,
 }
 
 impl Default for NewtonOptions {
@@ -65,6 +77,7 @@ impl Default for NewtonOptions {
             max_iterations: 100,
             min_step_fraction: 1e-6,
             chord_ratio: Some(0.1),
+            broyden: false,
         }
     }
 }
@@ -100,6 +113,9 @@ pub struct NewtonSolution<const N: usize, E> {
     pub eval: E,
     /// How it went.
     pub stats: NewtonStats,
+    /// The last Jacobian the iterations used (`None` where the start had converged): a chord
+    /// start for a nearby system ([`solve_seeded`]).
+    pub jacobian: Option<[[f64; N]; N]>,
 }
 
 /// Why [`solve`] stopped without converging; each carries the last iterate and the statistics.
@@ -143,6 +159,20 @@ pub fn solve<const N: usize, S: NewtonSystem<N>>(
     u0: [f64; N],
     options: &NewtonOptions,
 ) -> Result<NewtonSolution<N, S::Eval>, NewtonFailure<N, S::Error>> {
+    solve_seeded(system, u0, None, options)
+}
+
+/// [`solve`] with a Jacobian to start from (that of a nearby system, or of an earlier solve):
+/// the first steps are chord steps on `seed`, kept while they converge as
+/// [`NewtonOptions::chord_ratio`] asks, and the Jacobian is rebuilt where one does not reduce
+/// the residual, so a poor seed costs one residual evaluation. Without chord steps
+/// (`chord_ratio: None`) the seed is still used for the first step.
+pub fn solve_seeded<const N: usize, S: NewtonSystem<N>>(
+    system: &S,
+    u0: [f64; N],
+    seed: Option<[[f64; N]; N]>,
+    options: &NewtonOptions,
+) -> Result<NewtonSolution<N, S::Eval>, NewtonFailure<N, S::Error>> {
     let mut u = u0;
     let (mut r, mut eval) = system.residual(&u).map_err(NewtonFailure::Evaluation)?;
     let mut res = norm(&r);
@@ -152,7 +182,8 @@ pub fn solve<const N: usize, S: NewtonSystem<N>>(
         jacobian_evaluations: 0,
         residual_history: vec![res],
     };
-    let mut kept: Option<[[f64; N]; N]> = None;
+    let mut kept: Option<[[f64; N]; N]> = seed;
+    let mut last = None;
     let converged = |r: &[f64; N], eval: &S::Eval| {
         let floor = system.floor(eval);
         r.iter()
@@ -174,13 +205,21 @@ pub fn solve<const N: usize, S: NewtonSystem<N>>(
                     .map_err(NewtonFailure::Evaluation)?
             }
         };
+        last = Some(j);
         let mut step = r.map(|x| -x);
         if dense::solve(j, &mut step).is_none() {
+            if !fresh {
+                // A singular seed: rebuild the Jacobian at this iterate.
+                stats.iterations -= 1;
+                kept = None;
+                continue;
+            }
             return Err(NewtonFailure::Singular { u, stats });
         }
         let mut lambda = 1.0;
         let mut error = None;
         let previous = res;
+        let previous_r = r;
         let accepted = loop {
             let mut trial = u;
             for (t, s) in trial.iter_mut().zip(&step) {
@@ -209,7 +248,13 @@ pub fn solve<const N: usize, S: NewtonSystem<N>>(
             }
         };
         kept = match options.chord_ratio {
-            Some(ratio) if accepted && lambda == 1.0 && res < ratio * previous => Some(j),
+            Some(ratio) if accepted && lambda == 1.0 && res < ratio * previous => {
+                Some(if options.broyden {
+                    broyden(system, j, &step, &previous_r, &r)
+                } else {
+                    j
+                })
+            }
             _ => None,
         };
     }
@@ -218,7 +263,36 @@ pub fn solve<const N: usize, S: NewtonSystem<N>>(
         residual: r,
         eval,
         stats,
+        jacobian: last,
     })
+}
+
+/// Broyden's update of `j` after the step `du` took the residual from `r0` to `r1`, row by row
+/// over the entries the system learns ([`NewtonSystem::learned`]; Schubert 1970).
+fn broyden<const N: usize, S: NewtonSystem<N>>(
+    system: &S,
+    mut j: [[f64; N]; N],
+    du: &[f64; N],
+    r0: &[f64; N],
+    r1: &[f64; N],
+) -> [[f64; N]; N] {
+    for (i, row) in j.iter_mut().enumerate() {
+        let dd: f64 = (0..N)
+            .filter(|&k| system.learned(i, k))
+            .map(|k| du[k] * du[k])
+            .sum();
+        if !(dd > 0.0 && dd.is_finite()) {
+            continue;
+        }
+        let predicted: f64 = row.iter().zip(du).map(|(x, d)| x * d).sum();
+        let c = ((r1[i] - r0[i]) - predicted) / dd;
+        for (k, x) in row.iter_mut().enumerate() {
+            if system.learned(i, k) {
+                *x += c * du[k];
+            }
+        }
+    }
+    j
 }
 
 #[cfg(test)]
@@ -260,6 +334,35 @@ mod tests {
         for w in h.windows(2).skip(1) {
             assert!(w[1] <= 2.0 * w[0] * w[0] + 1e-12, "{h:?}");
         }
+    }
+
+    /// Seeded with a Jacobian 5 % off the root's, the solve takes chord steps on it alone;
+    /// Broyden's update makes them converge in fewer steps; a singular seed is rebuilt.
+    #[test]
+    fn a_seeded_solve_takes_chord_steps_and_broyden_shortens_them() {
+        let root = 2f64.sqrt();
+        let u0 = [root + 1e-3, root - 2e-3];
+        let exact = Circle.jacobian(&[root, root], &()).unwrap();
+        let seed = exact.map(|row| row.map(|x| 1.05 * x));
+        let chord = solve_seeded(&Circle, u0, Some(seed), &NewtonOptions::default()).unwrap();
+        assert_eq!(chord.stats.jacobian_evaluations, 0);
+        let with_broyden = NewtonOptions {
+            broyden: true,
+            ..NewtonOptions::default()
+        };
+        let b = solve_seeded(&Circle, u0, Some(seed), &with_broyden).unwrap();
+        assert_eq!(b.stats.jacobian_evaluations, 0);
+        assert!(
+            b.stats.iterations < chord.stats.iterations,
+            "{b:?} {chord:?}"
+        );
+        for s in [&chord, &b] {
+            assert!((s.u[0] - root).abs() < 1e-11 && (s.u[1] - root).abs() < 1e-11);
+        }
+        let singular =
+            solve_seeded(&Circle, u0, Some([[1.0, 1.0], [1.0, 1.0]]), &with_broyden).unwrap();
+        assert!(singular.stats.jacobian_evaluations >= 1);
+        assert!((singular.u[0] - root).abs() < 1e-11);
     }
 
     /// `F(x) = x² + 1` has no root: the line search stalls (or the Jacobian vanishes).

@@ -453,6 +453,14 @@ impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
         Ok(j)
     }
 
+    /// Broyden corrects each wheelset's own block alone: the bogie rows and the spring
+    /// couplings are linear and exact, the wheelsets do not act on each other.
+    fn learned(&self, row: usize, col: usize) -> bool {
+        use index::*;
+        let block = |k: usize| (k >= wheelset(0)).then(|| (k - wheelset(0)) / PER_WHEELSET);
+        matches!((block(row), block(col)), (Some(a), Some(b)) if a == b)
+    }
+
     /// A trial step off the geometry's domain is what the line search reports when it stalls.
     fn reportable(&self, error: &CurvingError) -> bool {
         matches!(error, CurvingError::Geometry { .. })

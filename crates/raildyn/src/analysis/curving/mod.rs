@@ -34,6 +34,11 @@ const AT_JUMP_M: f64 = 2e-4;
 /// Convergence: largest scaled residual (forces over the axle load, moments over axle load × e0).
 pub const TOLERANCE: f64 = 1e-11;
 
+/// Convergence of a cold solve's first stage on the tabulated elastic contact (scaled residual):
+/// the table's equilibrium lies 1e-5–1e-3 from the direct search's (S1002/60E1 at 1:40, 300 m
+/// and 2 000 m: 3e-5 and 1.8e-4), so iterating it closer buys nothing.
+const TABULATED_TOLERANCE: f64 = 1e-5;
+
 /// Newton's options for the equilibrium: [`TOLERANCE`], 100 iterations, steps halved down to
 /// 1e-6, chord steps while a full step cuts the residual tenfold.
 pub const NEWTON: NewtonOptions = NewtonOptions {
@@ -41,6 +46,7 @@ pub const NEWTON: NewtonOptions = NewtonOptions {
     max_iterations: 100,
     min_step_fraction: 1e-6,
     chord_ratio: Some(0.1),
+    broyden: false,
 };
 
 /// Errors of the curving solution.
@@ -254,7 +260,13 @@ fn solve_direct(
         Some(s) => s.u,
         None => cold_start(model, start, &scales)?,
     };
-    match newton::solve(&equations, tabulated_start(&equations, warm, u0), &NEWTON) {
+    let (start, seed) = tabulated_start(&equations, warm, u0);
+    // Chord steps on the table's Jacobian, corrected by Broyden's updates.
+    let options = NewtonOptions {
+        broyden: seed.is_some(),
+        ..NEWTON
+    };
+    match newton::solve_seeded(&equations, start, seed, &options) {
         Ok(s) => result::assemble(
             model,
             result::Solved {
@@ -291,31 +303,38 @@ fn solve_direct(
 }
 
 /// Where the elastic contact has a table and the solve is cold, its equilibrium from the table
-/// first: the start of the direct search's Newton iterations, which then take one or two
-/// (docs/model.md §12.9). Where the table's iterations end without converging, their last
-/// iterate; where they fail, `u0`.
+/// first: the start of the direct search's Newton iterations, and their first Jacobian, so that
+/// they begin with chord steps (docs/model.md §12.9). The table's iterations stop at
+/// [`TABULATED_TOLERANCE`]: its equilibrium lies further than that from the direct search's.
+/// Where they end without converging, their last iterate; where they fail, `u0`.
 fn tabulated_start(
     equations: &Equations<'_>,
     warm: Option<&CurvingState>,
     u0: [f64; N_UNKNOWNS],
-) -> [f64; N_UNKNOWNS] {
+) -> ([f64; N_UNKNOWNS], Option<[[f64; N_UNKNOWNS]; N_UNKNOWNS]>) {
     let tabulated = equations
         .model
         .elastic
         .as_ref()
         .is_some_and(|e| e.is_tabulated());
     if warm.is_some() || !tabulated {
-        return u0;
+        return (u0, None);
     }
     let coarse = Equations {
         gaps: std::cell::RefCell::new(Default::default()),
         tabulated: true,
         ..*equations
     };
-    match newton::solve(&coarse, u0, &NEWTON) {
-        Ok(s) => s.u,
-        Err(NewtonFailure::MaxIterations { u, .. } | NewtonFailure::LineSearch { u, .. }) => u,
-        Err(_) => u0,
+    let options = NewtonOptions {
+        tolerance: TABULATED_TOLERANCE,
+        ..NEWTON
+    };
+    match newton::solve(&coarse, u0, &options) {
+        Ok(s) => (s.u, s.jacobian),
+        Err(NewtonFailure::MaxIterations { u, .. } | NewtonFailure::LineSearch { u, .. }) => {
+            (u, None)
+        }
+        Err(_) => (u0, None),
     }
 }
 
