@@ -130,7 +130,9 @@ fn with_the_secondary_lateral_spring_the_wheelsets_keep_the_steady_offsets() {
 }
 
 /// A left-hand curve pushes the wheelsets outward (−y), a right-hand one inward by symmetry:
-/// the run mirrors exactly.
+/// the run mirrors, its positions to 1e-9 of the largest, its velocities — at rest, noise at
+/// the level of the integrator's absolute tolerance of 1e-9 — to 1e-8 m/s (the steps are not cut
+/// to the output times, so the two runs' step sequences need not mirror to the last bit).
 #[test]
 fn a_right_hand_curve_mirrors_a_left_hand_one() {
     let mut c = Config::default();
@@ -140,8 +142,10 @@ fn a_right_hand_curve_mirrors_a_left_hand_one() {
     let (_, right) = entry(&c, StabilityModel::Bogie);
     let (l, r) = (left.states.last().unwrap(), right.states.last().unwrap());
     let scale = l.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    for (a, b) in l.iter().zip(r) {
-        assert!((a + b).abs() <= 1e-9 * scale, "{l:?} vs {r:?}");
+    let half = l.len() / 2;
+    for (k, (a, b)) in l.iter().zip(r).enumerate() {
+        let tolerance = if k < half { 1e-9 * scale } else { 1e-8 };
+        assert!((a + b).abs() <= tolerance, "{l:?} vs {r:?}");
     }
     assert!(l[2] < 0.0, "the leading wheelset goes outward: {}", l[2]);
 }

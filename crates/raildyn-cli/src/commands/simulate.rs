@@ -444,6 +444,28 @@ fn progress_bar(args: &Args, duration_s: f64) -> indicatif::ProgressBar {
     }
 }
 
+/// The summary's envelope: its rate and frequency, or why there is none.
+fn envelope_lines(summary: &raildyn::analysis::simulation::WheelsetSummary, speed: f64) -> String {
+    let mut s = String::new();
+    if summary.envelope_rate_per_s.is_none() && summary.motion == "decays" {
+        let _ = writeln!(
+            s,
+            "the second half's motion lies below {:.1} µm, the integrator's resolution: no envelope rate",
+            raildyn::analysis::simulation::RESOLUTION_M * 1e6
+        );
+    }
+    if let (Some(r), Some(f)) = (summary.envelope_rate_per_s, summary.frequency_hz) {
+        // No "-0.0000".
+        let r = if r.abs() < 5e-5 { 0.0 } else { r };
+        let _ = writeln!(
+            s,
+            "envelope rate σ = {r:.4} 1/s at {f:.3} Hz (wavelength {:.2} m), from the peaks of the second half",
+            speed / f
+        );
+    }
+    s
+}
+
 /// The summary as text.
 fn table(
     args: &Args,
@@ -481,15 +503,7 @@ fn table(
         summary.max_abs_lateral_m * 1e3,
         summary.rms_lateral_second_half_m * 1e3
     );
-    if let (Some(r), Some(f)) = (summary.envelope_rate_per_s, summary.frequency_hz) {
-        // No "-0.0000".
-        let r = if r.abs() < 5e-5 { 0.0 } else { r };
-        let _ = writeln!(
-            s,
-            "envelope rate σ = {r:.4} 1/s at {f:.3} Hz (wavelength {:.2} m), from the peaks of the second half",
-            speed / f
-        );
-    }
+    s.push_str(&envelope_lines(&summary, speed));
     if let (Some(state), Some(forces)) = (history.states.last(), history.wheel_forces.last()) {
         use raildyn::analysis::simulation::wheel_column as c;
         let (iy, ia) = history.wheelsets[0];

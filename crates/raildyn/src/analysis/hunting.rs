@@ -141,7 +141,7 @@ pub fn amplitude_at(
     let rate = super::simulation::summarise(&h.time_s, &y).envelope_rate_per_s;
     let decays = match rate {
         Some(r) => r < -DECAY_RATE_PER_S,
-        None => late < previous || previous < 1e-12,
+        None => late < previous || late < super::simulation::RESOLUTION_M,
     };
     Ok(Amplitude {
         speed_m_s,

@@ -254,7 +254,7 @@ impl ElasticProfileContact {
         out.clear();
         for (i, piece) in pieces.iter().enumerate() {
             out.patches[i] = Some(
-                self.patch(sigma, pose, widening_m, piece)
+                self.patch(sigma, pose, (sin_roll, cos_roll), widening_m, piece)
                     .ok_or_else(|| outside(EDGE))?,
             );
             out.n = i + 1;
@@ -264,7 +264,7 @@ impl ElasticProfileContact {
             if w < 1.0 {
                 let union = pieces[j].merged(&pieces[j + 1]);
                 out.merged[j] = Some(
-                    self.patch(sigma, pose, widening_m, &union)
+                    self.patch(sigma, pose, (sin_roll, cos_roll), widening_m, &union)
                         .ok_or_else(|| outside(EDGE))?,
                 );
             }
@@ -277,12 +277,16 @@ impl ElasticProfileContact {
         &self,
         sigma: f64,
         pose: &WheelsetPose,
+        roll_sin_cos: (f64, f64),
         widening_m: f64,
         piece: &Piece,
     ) -> Option<Patch> {
         let int = &piece.int;
         let s = int.moment / int.load;
-        let (mut contact, rail_position_m) = self.contact_at(sigma, pose, widening_m, s)?;
+        let (mut contact, rail_position_m) =
+            self.contact_at(sigma, pose, roll_sin_cos, widening_m, s)?;
+        // The components are forces of at most 1e7 N: no overflow for the plain root.
+        let normal = (int.sin * int.sin + int.cos * int.cos).sqrt();
         contact.contact_angle_rad = int.sin.atan2(int.cos);
         // Hertz for the load-weighted mean curvatures: A in the wheel's rolling curvature (the
         // rail's is zero), B split as the wheel's lateral curvature at the point and the rest.
@@ -294,43 +298,47 @@ impl ElasticProfileContact {
             k.wheel_rolling_per_m = 2.0 * a;
             k.rail_lateral_per_m = 2.0 * b - k.wheel_lateral_per_m;
         }
-        contact.longitudinal_position_m = longitudinal(sigma, pose.yaw_rad, &contact);
+        contact.longitudinal_position_m =
+            longitudinal(sigma, pose.yaw_rad, &contact, int.sin / int.cos);
         Some(Patch {
             wheel_position_m: s,
             rail_position_m,
             contact,
-            normal_force_n: int.sin.hypot(int.cos),
+            angle_sin_cos: [int.sin / normal, int.cos / normal],
+            normal_force_n: normal,
             interpenetration_m: piece.peak,
             width_m: piece.to - piece.from,
         })
     }
 
-    /// The contact at wheel coordinate `s` of wheel `sigma` at `pose` (contact angle there,
-    /// curvatures with B raised to [`MIN_CURVATURE_RATIO`]·A where it is smaller), and its rail
+    /// The contact at wheel coordinate `s` of wheel `sigma` at `pose` (roll's sine and cosine
+    /// `roll_sin_cos`; curvatures with B raised to [`MIN_CURVATURE_RATIO`]·A where it is
+    /// smaller; the contact angle left to the patch, from its resultant), and its rail
     /// coordinate.
     fn contact_at(
         &self,
         sigma: f64,
         pose: &WheelsetPose,
+        (sp, cp): (f64, f64),
         widening_m: f64,
         s: f64,
     ) -> Option<(WheelContact, f64)> {
         let ws = &self.wheelset;
         let side = ws.side(sigma);
         let (zw, dzw, kw) = side.wheel.eval(s)?;
-        let (sp, cp) = pose.roll_rad.sin_cos();
         let (by, bz) = (sigma * (ws.e_w + s), -side.r0 + zw);
         let local = sigma * (pose.y_m + by * cp - bz * sp) - (side.y_rail + 0.5 * widening_m);
-        let (_, dzr, kr) = side.rail.eval(local)?;
+        let (_, _, kr) = side.rail.eval(local)?;
         let r = side.r0 - zw;
-        let wheel_rolling = dzw.atan().cos() / r;
+        // cos(atan z') = 1/√(1 + z'²).
+        let wheel_rolling = 1.0 / ((1.0 + dzw * dzw).sqrt() * r);
         // 2B ≥ MIN_CURVATURE_RATIO·2A: the rail's lateral curvature raised where needed.
         let rail_lateral = (-kr).max(MIN_CURVATURE_RATIO * wheel_rolling - kw);
         Some((
             WheelContact {
                 rolling_radius_m: r,
                 lateral_position_m: ws.e_w + s,
-                contact_angle_rad: dzr.atan(),
+                contact_angle_rad: 0.0,
                 longitudinal_position_m: 0.0,
                 curvatures: Some(ContactCurvatures {
                     wheel_rolling_per_m: wheel_rolling,

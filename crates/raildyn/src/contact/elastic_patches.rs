@@ -19,6 +19,9 @@ pub struct Patch {
     /// rolling curvature (the rail's zero) and the wheel's lateral curvature at the point with
     /// the rail's the rest of 2B.
     pub contact: WheelContact,
+    /// `sin δ`, `cos δ` of its contact angle, from the resultant's components (what the angle
+    /// was taken from: no trigonometry where the forces need them).
+    pub angle_sin_cos: [f64; 2],
     /// Normal load, N.
     pub normal_force_n: f64,
     /// The largest vertical interpenetration in the patch (after the reduction factor), m.
@@ -95,8 +98,9 @@ impl WheelPatches {
     /// the contacts longitudinally alone (module doc).
     pub fn with_yaw(mut self, sigma: f64, yaw_rad: f64) -> Self {
         let at = |p: &mut Patch| {
+            let [sd, cd] = p.angle_sin_cos;
             let c = &mut p.contact;
-            c.longitudinal_position_m = longitudinal(sigma, yaw_rad, c);
+            c.longitudinal_position_m = longitudinal(sigma, yaw_rad, c, sd / cd);
         };
         self.patches.iter_mut().flatten().for_each(at);
         self.merged.iter_mut().flatten().for_each(at);
@@ -104,7 +108,7 @@ impl WheelPatches {
     }
 }
 
-/// `X = −σ·α·(e − r·tan δ)`, m.
-pub(super) fn longitudinal(sigma: f64, yaw_rad: f64, c: &WheelContact) -> f64 {
-    -sigma * yaw_rad * (c.lateral_position_m - c.rolling_radius_m * c.contact_angle_rad.tan())
+/// `X = −σ·α·(e − r·tan δ)`, m (`tan_delta` the contact angle's tangent).
+pub(super) fn longitudinal(sigma: f64, yaw_rad: f64, c: &WheelContact, tan_delta: f64) -> f64 {
+    -sigma * yaw_rad * (c.lateral_position_m - c.rolling_radius_m * tan_delta)
 }

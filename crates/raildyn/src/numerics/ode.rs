@@ -2,7 +2,10 @@
 //! Wanner, *Solving Ordinary Differential Equations I*, §II.5, Table 5.2), the error of the
 //! embedded 4th-order solution controlled per component by `atol + rtol·|y|` (RMS norm), the step
 //! by Gustafsson's PI controller (ibid. §IV.2, exponents 0.7/5 and 0.4/5, safety 0.9, growth
-//! limited to [0.2, 5]). First same as last: six evaluations per accepted step.
+//! limited to [0.2, 5]). First same as last: six evaluations per accepted step. Output times
+//! between steps are filled by the method's continuous extension of order 4 (Shampine 1986, as in
+//! Hairer's DOPRI5 code: no extra evaluation), so the output step does not bound the steps;
+//! [`OdeOptions::land_on_outputs`] cuts the steps to land on them instead.
 //!
 //! Written here, and kept as the default, for what docs/model.md §13 measured: it costs what
 //! diffsol's explicit TSIT45 costs per step and agrees with it to seven digits; the implicit
@@ -24,6 +27,11 @@ pub struct OdeOptions {
     pub max_steps: usize,
     /// The method.
     pub method: Method,
+    /// Dormand–Prince: cut the steps to land on every output time (each output then a step's
+    /// own end point) instead of interpolating the outputs between steps (the default, `false`:
+    /// the output step no longer bounds the step, and a run whose step the stability of its
+    /// stiffest mode bounds takes the steps that bound allows).
+    pub land_on_outputs: bool,
 }
 
 /// The integration method.
@@ -66,6 +74,7 @@ impl Default for OdeOptions {
             max_step: f64::INFINITY,
             max_steps: 10_000_000,
             method: Method::DormandPrince,
+            land_on_outputs: false,
         }
     }
 }
@@ -149,6 +158,18 @@ const A: [[f64; 6]; 7] = [
         11.0 / 84.0,
     ],
 ];
+/// The continuous extension's weights of k1, k3 … k7 (Shampine 1986; Hairer, Nørsett and Wanner,
+/// §II.6, the dense output of DOPRI5), order 4.
+const D: [f64; 7] = [
+    -12_715_105_075.0 / 11_282_082_432.0,
+    0.0,
+    87_487_479_700.0 / 32_700_410_799.0,
+    -10_690_763_975.0 / 1_880_347_072.0,
+    701_980_252_875.0 / 199_316_789_632.0,
+    -1_453_857_185.0 / 822_651_844.0,
+    69_997_945.0 / 29_380_423.0,
+];
+
 /// The 5th-order weights minus the embedded 4th-order ones.
 const E: [f64; 7] = [
     71.0 / 57600.0,
@@ -161,8 +182,9 @@ const E: [f64; 7] = [
 ];
 
 /// Integrates `y' = f(t, y)` from `t0` to `t1` (> t0) with `y0`, calling `observe(t, y)` at
-/// `t0` and at every output time `t0 + k·output_step` (the steps are cut to land on them) and
-/// at `t1`. `f` writes the derivative into its last argument; state of `N` components.
+/// `t0` and at every output time `t0 + k·output_step` (between steps from the continuous
+/// extension, or, with [`OdeOptions::land_on_outputs`], at steps cut to land on them) and at
+/// `t1`. `f` writes the derivative into its last argument; state of `N` components.
 pub fn integrate<const N: usize, E2>(
     mut f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E2>,
     t0: f64,
@@ -190,14 +212,16 @@ pub fn integrate<const N: usize, E2>(
     } else {
         starting_step(&y, &k[0], options)
     };
-    h = h.min(options.max_step).min(output_step).min(t1 - t0);
-    // Output times t0 + k·output_step (not summed, so no drift), the last one t1 itself.
-    let mut k_out: u64 = 1;
-    let output_time = |k: u64| {
-        let t = t0 + k as f64 * output_step;
-        if t > t1 - 1e-9 * output_step { t1 } else { t }
+    h = h.min(options.max_step).min(t1 - t0);
+    if options.land_on_outputs {
+        h = h.min(output_step);
+    }
+    let mut outputs = Outputs {
+        t0,
+        t1,
+        step: output_step,
+        k: 1,
     };
-    let mut next_output = output_time(k_out);
     let mut control = StepControl {
         h,
         previous_error: 1e-4,
@@ -208,7 +232,11 @@ pub fn integrate<const N: usize, E2>(
         if stats.steps + stats.rejected >= options.max_steps {
             return Err(OdeError::TooManySteps(options.max_steps));
         }
-        let target = next_output.min(t1);
+        let target = if options.land_on_outputs {
+            outputs.next().min(t1)
+        } else {
+            t1
+        };
         let mut landing = false;
         let mut step = control.h;
         if t + step >= target - 1e-12 * target.abs().max(1.0) {
@@ -243,23 +271,96 @@ pub fn integrate<const N: usize, E2>(
         }
         if err <= 1.0 {
             stats.steps += 1;
-            t = if landing { target } else { t + step };
+            let t_new = if landing { target } else { t + step };
+            outputs.passed(t, t_new, &y, &y_new, &k, &mut observe);
+            t = t_new;
             y = y_new;
             k[0] = k[6];
             control.accepted(err, step, landing, options.max_step);
-            if landing {
-                observe(t, &y);
-                if target < t1 {
-                    k_out += 1;
-                    next_output = output_time(k_out);
-                }
-            }
         } else {
             stats.rejected += 1;
             control.rejected(err, step);
         }
     }
     Ok(stats)
+}
+
+/// The output times `t0 + k·output_step` (not summed, so no drift), the last one `t1` itself.
+struct Outputs {
+    t0: f64,
+    t1: f64,
+    step: f64,
+    /// The next one's k.
+    k: u64,
+}
+
+impl Outputs {
+    fn next(&self) -> f64 {
+        let t = self.t0 + self.k as f64 * self.step;
+        if t > self.t1 - 1e-9 * self.step {
+            self.t1
+        } else {
+            t
+        }
+    }
+
+    /// Observes the output times that the accepted step from `(t, y)` to `(t_new, y_new)`
+    /// passes, from its continuous extension (one at its end from its end point).
+    fn passed<const N: usize>(
+        &mut self,
+        t: f64,
+        t_new: f64,
+        y: &[f64; N],
+        y_new: &[f64; N],
+        k: &[[f64; N]; 7],
+        observe: &mut impl FnMut(f64, &[f64; N]),
+    ) {
+        let step = t_new - t;
+        let mut dense = None;
+        while self.next() <= t_new {
+            let at = self.next();
+            if at == t_new {
+                observe(t_new, y_new);
+            } else {
+                let d = dense.get_or_insert_with(|| Dense::of(y, y_new, k, step));
+                observe(at, &d.at((at - t) / step));
+            }
+            if at >= self.t1 {
+                break;
+            }
+            self.k += 1;
+        }
+    }
+}
+
+/// One step's continuous extension: `y(t + θh) = r1 + θ·(r2 + (1 − θ)·(r3 + θ·(r4 + (1 − θ)·r5)))`
+/// (Hairer's CONTD5 form of Shampine's interpolant).
+struct Dense<const N: usize> {
+    r: [[f64; N]; 5],
+}
+
+impl<const N: usize> Dense<N> {
+    fn of(y0: &[f64; N], y1: &[f64; N], k: &[[f64; N]; 7], h: f64) -> Self {
+        let mut r = [[0.0; N]; 5];
+        for i in 0..N {
+            let dy = y1[i] - y0[i];
+            let b = h * k[0][i] - dy;
+            r[0][i] = y0[i];
+            r[1][i] = dy;
+            r[2][i] = b;
+            r[3][i] = dy - h * k[6][i] - b;
+            r[4][i] = h * D.iter().zip(k.iter()).map(|(d, kj)| d * kj[i]).sum::<f64>();
+        }
+        Self { r }
+    }
+
+    fn at(&self, theta: f64) -> [f64; N] {
+        let t1 = 1.0 - theta;
+        let r = &self.r;
+        std::array::from_fn(|i| {
+            r[0][i] + theta * (r[1][i] + t1 * (r[2][i] + theta * (r[3][i] + t1 * r[4][i])))
+        })
+    }
 }
 
 /// Dormand–Prince's step size: a PI controller on the error estimate (Hairer's DOPRI5
@@ -387,6 +488,50 @@ mod tests {
             "{last:?}"
         );
         assert!(stats.evaluations == 1 + 6 * (stats.steps + stats.rejected));
+    }
+
+    /// Outputs between steps come from the continuous extension: on ẍ = −ω²x with ω = 2π and
+    /// x(0) = 1, sampled every 2 ms, each within 1e-6 of cos ωt (closed form) with a fifth as
+    /// many steps as outputs; landing on every output instead takes a step per output, to the
+    /// same accuracy.
+    #[test]
+    fn outputs_between_steps_follow_the_solution() {
+        let w = std::f64::consts::TAU;
+        let run = |land_on_outputs: bool| {
+            let mut worst = 0.0f64;
+            let mut n = 0;
+            let stats = integrate(
+                |_, y: &[f64; 2], d: &mut [f64; 2]| -> Result<(), ()> {
+                    d[0] = y[1];
+                    d[1] = -w * w * y[0];
+                    Ok(())
+                },
+                0.0,
+                2.0,
+                [1.0, 0.0],
+                0.002,
+                &OdeOptions {
+                    rtol: 1e-8,
+                    atol: 1e-10,
+                    land_on_outputs,
+                    ..OdeOptions::default()
+                },
+                |t, y| {
+                    n += 1;
+                    worst = worst.max((y[0] - (w * t).cos()).abs());
+                },
+            )
+            .unwrap();
+            (stats, worst, n)
+        };
+        let (dense, worst, n) = run(false);
+        assert_eq!(n, 1001);
+        assert!(worst < 1e-6, "{worst}");
+        assert!(dense.steps < 250, "{dense:?}");
+        let (landed, worst, n) = run(true);
+        assert_eq!(n, 1001);
+        assert!(worst < 1e-6, "{worst}");
+        assert!(landed.steps >= 1000, "{landed:?}");
     }
 
     #[test]

@@ -109,7 +109,7 @@ fn normal_resultant(patches: &[WheelPatches; 2], roll: f64, gravitational: bool)
     for (j, wheel) in patches.iter().enumerate() {
         let sigma = if j == 0 { 1.0 } else { -1.0 };
         for p in wheel.iter() {
-            let (sd, cd) = p.contact.contact_angle_rad.sin_cos();
+            let [sd, cd] = p.angle_sin_cos;
             let n = if gravitational {
                 [0.0, -sigma * sd, cd]
             } else {

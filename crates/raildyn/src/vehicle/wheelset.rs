@@ -359,6 +359,22 @@ pub(super) fn point_forces(
     cache: &mut Option<ContactCache>,
 ) -> Result<WheelResult, WheelsetCreepError> {
     let (sd, cd) = w.contact_angle_rad.sin_cos();
+    point_forces_at(k, sigma, w, [sd, cd], normal, creep, effects, cache)
+}
+
+/// [`point_forces`] with the contact angle's sine and cosine given (`[sin δ, cos δ]`, as an
+/// elastic patch keeps them).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn point_forces_at(
+    k: &Kinematics,
+    sigma: f64,
+    w: &WheelContact,
+    [sd, cd]: [f64; 2],
+    normal: f64,
+    creep: &CreepModel,
+    effects: Effects,
+    cache: &mut Option<ContactCache>,
+) -> Result<WheelResult, WheelsetCreepError> {
     let n = [0.0, -sigma * sd, cd];
     let t = [0.0, cd, sigma * sd];
     // Contact point relative to the wheelset centre (body (x, σe, −r) rolled by ψ).

@@ -4,7 +4,7 @@
 
 use super::Effects;
 use super::wheelset::{
-    CreepModel, Kinematics, Motion, WheelResult, WheelsetError, WheelsetForces, point_forces,
+    CreepModel, Kinematics, Motion, WheelResult, WheelsetError, WheelsetForces, point_forces_at,
     resultants_in_place,
 };
 use crate::contact::WheelContact;
@@ -89,10 +89,11 @@ pub fn elastic_wheelset_forces_into(
             (-1.0, "right")
         };
         let at = |p: &crate::contact::elastic::Patch| {
-            point_forces(
+            point_forces_at(
                 &k,
                 sigma,
                 &p.contact,
+                p.angle_sin_cos,
                 p.normal_force_n,
                 creep,
                 effects,

@@ -10,7 +10,7 @@ mod track_frame;
 mod wheel_forces;
 
 pub(crate) use summary::summarise;
-pub use summary::{FLANGE_CONTACT_ANGLE_RAD, WheelsetForceSummary, WheelsetSummary};
+pub use summary::{FLANGE_CONTACT_ANGLE_RAD, RESOLUTION_M, WheelsetForceSummary, WheelsetSummary};
 use system::run_system;
 pub use track_frame::TrackInput;
 

@@ -17,9 +17,17 @@ pub struct WheelsetSummary {
     /// The mean frequency of those peaks, Hz.
     pub frequency_hz: Option<f64>,
     /// `decays`, `grows` (the peaks of the second half change by more than 5 %), `steady` (a
-    /// limit cycle or a neutral motion), or `aperiodic` (no oscillation to judge).
+    /// limit cycle or a neutral motion), or `aperiodic` (no oscillation to judge). A motion that
+    /// falls below [`RESOLUTION_M`] over the second half `decays`, without a rate or frequency.
     pub motion: &'static str,
 }
+
+/// The smallest lateral motion whose envelope a summary reads, m: 100 × the integrator's
+/// default absolute tolerance of 1e-9 (`numerics::ode::OdeOptions`). Below it a sample's
+/// digits are the integrator's error, not the motion's: the 17-DOF vehicle from 1 mm at 50 m/s
+/// keeps 1e-10 m in its second half, whose envelope read −0.342 1/s at 0.487 Hz at one
+/// tolerance and −0.646 1/s at 0.867 Hz at another (raildyn's own runs, 2026-12-17).
+pub const RESOLUTION_M: f64 = 1e-7;
 
 /// The summary of a lateral displacement `y` sampled at `t`.
 pub(crate) fn summarise(t: &[f64], y: &[f64]) -> WheelsetSummary {
@@ -58,6 +66,16 @@ pub(crate) fn summarise(t: &[f64], y: &[f64]) -> WheelsetSummary {
         })
         .filter(|p| p.1 > 0.0)
         .collect();
+    let late_max = late.iter().fold(0.0f64, |m, p| m.max(p.1.abs()));
+    if max_abs_lateral_m >= RESOLUTION_M && late_max < RESOLUTION_M {
+        return WheelsetSummary {
+            max_abs_lateral_m,
+            rms_lateral_second_half_m: rms,
+            envelope_rate_per_s: None,
+            frequency_hz: None,
+            motion: "decays",
+        };
+    }
     let (rate, freq, change) = match (peaks.as_slice(), crossings.as_slice()) {
         ([first, .., last], [c0, .., cn]) if last.0 > first.0 => {
             let change = (last.1 / first.1).ln();
@@ -155,4 +173,34 @@ pub(crate) fn force_summaries(
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `y = A·e^{σt}·sin 2πft` (closed form): its rate and frequency from the second half's
+    /// peaks; once the second half lies below [`RESOLUTION_M`], none.
+    #[test]
+    fn reads_the_envelope_above_the_resolution_only() {
+        let (sigma, f) = (-0.3, 0.5);
+        let run = |a: f64, duration: f64| {
+            let t: Vec<f64> = (0..=(duration * 200.0) as usize)
+                .map(|k| k as f64 * 0.005)
+                .collect();
+            let y: Vec<f64> = t
+                .iter()
+                .map(|&t| a * (sigma * t).exp() * (std::f64::consts::TAU * f * t).sin())
+                .collect();
+            summarise(&t, &y)
+        };
+        let s = run(1e-3, 20.0);
+        assert_eq!(s.motion, "decays");
+        assert!((s.envelope_rate_per_s.unwrap() - sigma).abs() < 0.01 * sigma.abs());
+        assert!((s.frequency_hz.unwrap() - f).abs() < 0.01 * f);
+        // From 1 mm over 80 s: the second half starts at 1e-3·e^{−12} = 6.1e-9 m.
+        let s = run(1e-3, 80.0);
+        assert_eq!(s.motion, "decays");
+        assert_eq!((s.envelope_rate_per_s, s.frequency_hz), (None, None));
+    }
 }
