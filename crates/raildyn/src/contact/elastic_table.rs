@@ -353,10 +353,11 @@ impl Basin {
             x * (x - 1.0) * (x - 2.0) / 6.0,
         ];
         let mut out = [0.0; 8];
-        for (i, wi) in w.iter().enumerate() {
-            let (s, ds) = (&self.samples[k0 + i], &self.slopes[k0 + i]);
-            for q in 0..8 {
-                out[q] += wi * (s[q] + dr * ds[q]);
+        // One bounds check per slice, then fixed-size rows (the same sums in the same order).
+        let (samples, slopes) = (&self.samples[k0..k0 + 4], &self.slopes[k0..k0 + 4]);
+        for ((wi, s), ds) in w.iter().zip(samples).zip(slopes) {
+            for ((o, x), dx) in out.iter_mut().zip(s).zip(ds) {
+                *o += wi * (x + dr * dx);
             }
         }
         Some(out)
