@@ -10,7 +10,7 @@
 //! Written here, and kept as the default, for what docs/model.md §13 measured: it costs what
 //! diffsol's explicit TSIT45 costs per step and agrees with it to seven digits; the implicit
 //! alternative for stiff, smooth runs is diffsol's BDF ([`Method::Bdf`], `numerics::ode_bdf`),
-//! 16× fewer evaluations on the wheelset below its critical speed.
+//! 14–15× fewer evaluations on the wheelset below its critical speed.
 
 /// Tolerances and limits of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
