@@ -285,7 +285,8 @@ impl ElasticProfileContact {
         let s = int.moment / int.load;
         let (mut contact, rail_position_m) =
             self.contact_at(sigma, pose, roll_sin_cos, widening_m, s)?;
-        // The components are forces of at most 1e7 N: no overflow for the plain root.
+        // The components are forces (N): their squares overflow only beyond 1e154 N, so the
+        // plain root needs none of `hypot`'s scaling.
         let normal = (int.sin * int.sin + int.cos * int.cos).sqrt();
         contact.contact_angle_rad = int.sin.atan2(int.cos);
         // Hertz for the load-weighted mean curvatures: A in the wheel's rolling curvature (the

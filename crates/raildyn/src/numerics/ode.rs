@@ -272,7 +272,7 @@ pub fn integrate<const N: usize, E2>(
         if err <= 1.0 {
             stats.steps += 1;
             let t_new = if landing { target } else { t + step };
-            outputs.passed(t, t_new, &y, &y_new, &k, &mut observe);
+            outputs.passed(t, step, t_new, (&y, &y_new), &k, &mut observe);
             t = t_new;
             y = y_new;
             k[0] = k[6];
@@ -304,18 +304,18 @@ impl Outputs {
         }
     }
 
-    /// Observes the output times that the accepted step from `(t, y)` to `(t_new, y_new)`
-    /// passes, from its continuous extension (one at its end from its end point).
+    /// Observes the output times that the accepted step of length `step` (the one its stages
+    /// took) from `(t, y)` to `(t_new, y_new)` passes, from its continuous extension (one at
+    /// its end from its end point).
     fn passed<const N: usize>(
         &mut self,
         t: f64,
+        step: f64,
         t_new: f64,
-        y: &[f64; N],
-        y_new: &[f64; N],
+        (y, y_new): (&[f64; N], &[f64; N]),
         k: &[[f64; N]; 7],
         observe: &mut impl FnMut(f64, &[f64; N]),
     ) {
-        let step = t_new - t;
         let mut dense = None;
         while self.next() <= t_new {
             let at = self.next();
@@ -460,17 +460,22 @@ fn stages<const N: usize, E2>(
 mod tests {
     use super::*;
 
+    /// ẍ = −ω²x as a first-order system `(x, v)`.
+    fn oscillator(w: f64) -> impl FnMut(f64, &[f64; 2], &mut [f64; 2]) -> Result<(), ()> {
+        move |_, y, d| {
+            d[0] = y[1];
+            d[1] = -w * w * y[0];
+            Ok(())
+        }
+    }
+
     #[test]
     fn an_undamped_oscillator_keeps_its_energy_and_phase() {
         // ẍ = −ω²x, ω = 2π: after 10 periods x = 1, v = 0 to the tolerance.
         let w = std::f64::consts::TAU;
         let mut last = [0.0; 2];
         let stats = integrate(
-            |_, y: &[f64; 2], d: &mut [f64; 2]| -> Result<(), ()> {
-                d[0] = y[1];
-                d[1] = -w * w * y[0];
-                Ok(())
-            },
+            oscillator(w),
             0.0,
             10.0,
             [1.0, 0.0],
@@ -501,11 +506,7 @@ mod tests {
             let mut worst = 0.0f64;
             let mut n = 0;
             let stats = integrate(
-                |_, y: &[f64; 2], d: &mut [f64; 2]| -> Result<(), ()> {
-                    d[0] = y[1];
-                    d[1] = -w * w * y[0];
-                    Ok(())
-                },
+                oscillator(w),
                 0.0,
                 2.0,
                 [1.0, 0.0],

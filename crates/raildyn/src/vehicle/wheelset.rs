@@ -467,9 +467,7 @@ fn flange_point(k: &Kinematics, sigma: f64, w: &WheelContact, normal: f64) -> Wh
 pub(super) fn resultants(wheels: [WheelForces; 2], k: &Kinematics) -> WheelsetForces {
     let mut out = WheelsetForces {
         wheels,
-        force_n: [0.0; 3],
-        moment_n_m: [0.0; 3],
-        axle_moment_n_m: 0.0,
+        ..WheelsetForces::none()
     };
     resultants_in_place(&mut out, k);
     out
