@@ -211,9 +211,9 @@ fn a_run_that_leaves_the_contact_geometry_counts_as_not_decaying() {
 
 /// In the elastic contact (the default on profiles) the same bogie at 66 m/s from 5 mm grows
 /// onto its flange and stops at about 1.39 s, its right wheel climbing the flange while the
-/// left one unloads (raildyn's own output, docs/model.md §13.4): the flange-climb error (a
-/// wheel lift where the left wheel's last patch is gone first), which the diagram counts as a
-/// run that left the contact geometry.
+/// left one unloads (raildyn's own output, docs/model.md §13.4): the flange-climb error (the
+/// left wheel's last patch gone), which the diagram counts as a run that left the contact
+/// geometry.
 #[test]
 fn a_wheel_lift_in_the_elastic_contact_counts_as_not_decaying() {
     let m = with(&[
@@ -224,7 +224,9 @@ fn a_wheel_lift_in_the_elastic_contact_counts_as_not_decaying() {
     assert!(m.bogie().unwrap().elastic.is_some());
     let settings = RunSettings::new(StabilityModel::Bogie, 5e-3, 1.6);
     let point = hunting::amplitude_at(&m, &settings, 66.0).unwrap();
-    let t = point.left_geometry_at_s.expect("the wheel lifts");
+    let t = point
+        .left_geometry_at_s
+        .expect("the wheel climbs its flange");
     assert!(t > 1.0 && t < 1.6, "{t}");
     assert!(!point.decays);
 }
@@ -234,9 +236,8 @@ fn a_wheel_lift_in_the_elastic_contact_counts_as_not_decaying() {
 /// flange root onto the 70° flank (1.22 rad, S1002's flank angle) within a millisecond while
 /// the right wheel unloads, and the quasi-static height and roll find no balance — the run
 /// stops with the flange-climb error naming the wheel and its contact, not a bare "did not
-/// converge" (raildyn's own output, docs/model.md §13.4; at 1:40 the same impact unloads the
-/// other wheel to nothing first, at 0.632 s, and stops as a wheel lift), and the hunting
-/// analyses count it as a run that left the contact.
+/// converge" (raildyn's own output, docs/model.md §13.4; at 1:40 the same impact is the right
+/// wheel's, at 0.632 s), and the hunting analyses count it as a run that left the contact.
 #[test]
 fn a_flange_impact_beyond_the_quasi_static_balance_stops_as_a_flange_climb() {
     use raildyn::analysis::simulation::{SimulationError, simulate_system};

@@ -283,12 +283,14 @@ impl WheelStrips {
                     zt_min = zt_min.min(zt);
                 }
             }
-            let j0 = ((u_min - self.rail_u0) / RAIL_BIN_M).floor();
-            let j1 = ((u_max - self.rail_u0) / RAIL_BIN_M).floor();
-            let maybe_wet = if j1 < 0.0 || j0 >= bins as f64 {
+            // The bins' positions; `as` truncates (and takes a negative to 0), the floor where
+            // they are not negative, without a call to `floor` on a target without SSE4.1.
+            let x0 = (u_min - self.rail_u0) / RAIL_BIN_M;
+            let x1 = (u_max - self.rail_u0) / RAIL_BIN_M;
+            let maybe_wet = if x1 < 0.0 || x0 >= bins as f64 {
                 false
             } else {
-                let (j0, j1) = (j0.max(0.0) as usize, (j1 as usize).min(bins - 1));
+                let (j0, j1) = (x0 as usize, (x1 as usize).min(bins - 1));
                 let top = self.rail_max[j0..=j1]
                     .iter()
                     .fold(f64::NEG_INFINITY, |m, &v| m.max(v));

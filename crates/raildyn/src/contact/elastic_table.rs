@@ -24,13 +24,16 @@
 //! end, or `d > d_max`), a wet basin on one node only, a cell that disagrees with the direct
 //! search — the evaluation returns `None` and the caller uses the direct strip search.
 
-use super::elastic_strips::{ElasticScratch, Integrals, Piece, WheelPose, WheelStrips, cut_weight};
+use super::elastic_strips::{ElasticScratch, Piece, WheelPose, WheelStrips};
 use super::profile_wheelset::ProfileWheelset;
 use super::strip_stiffness::StripStiffness;
 use std::sync::OnceLock;
 
 mod build;
 mod check;
+mod interpolate;
+
+use interpolate::Span;
 
 /// Spacing of the nodes along `u_O`, m: 0.1 mm (raildyn's choice: nodes twice as close moved
 /// the table's deviations from the direct search by less than a third, docs/model.md §12.9).
@@ -109,6 +112,17 @@ pub(super) struct WheelTable {
     /// Per cell (nodes j, j + 1 of a layer, indexed as its node j): whether its interpolation
     /// agrees with the direct search (checked on first use).
     cells: Vec<OnceLock<bool>>,
+    /// Per cell, its split at the middle (built on first use where the cell fails its check
+    /// or its interpolation fails at a pose).
+    halves: Vec<OnceLock<Option<Split>>>,
+}
+
+/// A cell split at its middle: the node there and whether each half agrees with the direct
+/// search.
+#[derive(Debug, Clone)]
+struct Split {
+    mid: Node,
+    agrees: [bool; 2],
 }
 
 /// What building and evaluating a table needs of the contact.
@@ -159,6 +173,9 @@ impl WheelTable {
             cells: (0..columns * ROLL_LAYERS)
                 .map(|_| OnceLock::new())
                 .collect(),
+            halves: (0..columns * ROLL_LAYERS)
+                .map(|_| OnceLock::new())
+                .collect(),
         }
     }
 
@@ -168,17 +185,36 @@ impl WheelTable {
         *self.rigid[j].get_or_init(|| build::rigid_roll(cx.ws, self.sigma, u))
     }
 
+    /// The roll of layer k at `u_O` = `u` (m): the rigid roll there (`rigid`) and the layer's
+    /// offset from it.
+    fn layer_roll(rigid: f64, k: usize) -> f64 {
+        rigid + (k as f64 - ROLL_LAYERS_HALF as f64) * ROLL_LAYER_RAD
+    }
+
     /// Node j of layer k (0 … ROLL_LAYERS − 1, the rigid roll's at ROLL_LAYERS_HALF), built on
     /// first use.
     fn node(&self, cx: &Context<'_>, j: usize, k: usize) -> Option<&Node> {
         let u = self.u_first + j as f64 * NODE_M;
-        let offset = (k as f64 - ROLL_LAYERS_HALF as f64) * ROLL_LAYER_RAD;
         self.nodes[j * ROLL_LAYERS + k]
             .get_or_init(|| {
-                let roll = self.rigid_roll(cx, j)? + offset;
+                let roll = Self::layer_roll(self.rigid_roll(cx, j)?, k);
                 build::build_node(cx, self.sigma, u, roll)
             })
             .as_ref()
+    }
+
+    /// Cell j of layer k (nodes `na`, `nb`) split at its middle: the node there (at its own
+    /// rigid roll's layer) and its halves' checks.
+    fn split(&self, cx: &Context<'_>, j: usize, k: usize, na: &Node, nb: &Node) -> Option<Split> {
+        let u0 = self.u_first + j as f64 * NODE_M;
+        let u = u0 + 0.5 * NODE_M;
+        let roll = Self::layer_roll(build::rigid_roll(cx.ws, self.sigma, u)?, k);
+        let mid = build::build_node(cx, self.sigma, u, roll)?;
+        let agrees = [
+            self.span_agrees(cx, u0, 0.5 * NODE_M, na, &mid),
+            self.span_agrees(cx, u, 0.5 * NODE_M, &mid, nb),
+        ];
+        Some(Split { mid, agrees })
     }
 
     /// The pieces and cuts of the wheel at `pose` (roll `roll`) into `scratch`, as
@@ -195,7 +231,8 @@ impl WheelTable {
         if !(x >= 0.0 && x < (self.rigid.len() - 1) as f64) {
             return None;
         }
-        let j = x.floor() as usize;
+        // x ≥ 0: the cast is the floor.
+        let j = x as usize;
         let t = x - j as f64;
         let level = -v_o;
         // The layer (in layers from the rigid roll, interpolated between the nodes) and the
@@ -234,13 +271,30 @@ impl WheelTable {
         scratch: &mut ElasticScratch,
     ) -> Option<()> {
         let (na, nb) = (self.node(cx, j, k)?, self.node(cx, j + 1, k)?);
-        if !*self.cells[j * ROLL_LAYERS + k].get_or_init(|| self.cell_agrees(cx, j, na, nb)) {
+        let i = j * ROLL_LAYERS + k;
+        let u0 = self.u_first + j as f64 * NODE_M;
+        let agrees = *self.cells[i].get_or_init(|| self.span_agrees(cx, u0, NODE_M, na, nb));
+        if agrees
+            && Span::new(na, nb, NODE_M, roll)?
+                .pieces(t, level, cx.reduction, scratch)
+                .is_some()
+        {
+            return Some(());
+        }
+        // Where the cell fails its check, or its interpolation at this pose (a wet basin on one
+        // node only, a depth beyond one node's samples), its halves.
+        let split = self.halves[i]
+            .get_or_init(|| self.split(cx, j, k, na, nb))
+            .as_ref()?;
+        let (a, b, th, half) = if t < 0.5 {
+            (na, &split.mid, 2.0 * t, 0)
+        } else {
+            (&split.mid, nb, 2.0 * t - 1.0, 1)
+        };
+        if !split.agrees[half] {
             return None;
         }
-        let a = NodeView::at(na, roll)?;
-        let b = NodeView::at(nb, roll)?;
-        let (tracks, n) = align(&a, &b);
-        pieces(&a, &b, &tracks[..n], t, level, cx.reduction, scratch)
+        Span::new(a, b, 0.5 * NODE_M, roll)?.pieces(th, level, cx.reduction, scratch)
     }
 }
 
@@ -290,250 +344,83 @@ pub const CELL_LOAD_TOLERANCE: f64 = 5e-3;
 /// (raildyn's choice, the direct search's strip spacing).
 pub const CELL_POSITION_TOLERANCE_M: f64 = 2e-4;
 
-/// A node seen from a roll: its basins' minima and maxima moved to first order in the roll.
-struct NodeView<'a> {
-    node: &'a Node,
-    /// The roll from the node's, rad.
-    dr: f64,
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::elastic::tests_support::{s1002_on_60e1_1_40, steel};
 
-impl<'a> NodeView<'a> {
-    fn at(node: &'a Node, roll: f64) -> Option<Self> {
-        let dr = roll - node.roll;
-        (dr.abs() <= ROLL_RANGE_RAD).then_some(Self { node, dr })
-    }
-
-    fn len(&self) -> usize {
-        self.node.basins.len()
-    }
-
-    fn s(&self, i: usize) -> f64 {
-        self.node.basins[i].s
-    }
-
-    /// `G_b` at the roll, m.
-    fn g(&self, i: usize) -> f64 {
-        let b = &self.node.basins[i];
-        b.g + self.dr * b.dg
-    }
-
-    /// G of the maximum between basins i and i + 1 at the roll (`INFINITY`: none), m.
-    fn valley(&self, i: usize) -> f64 {
-        let b = &self.node.basins[i];
-        b.valley + self.dr * b.dvalley
-    }
-
-    fn dg_du(&self, i: usize) -> f64 {
-        self.node.basins[i].dg_du
-    }
-
-    fn dvalley_du(&self, i: usize) -> f64 {
-        self.node.basins[i].dvalley_du
-    }
-
-    fn sample(&self, i: usize, d: f64) -> Option<Sample> {
-        self.node.basins[i].sample(d, self.dr)
-    }
-}
-
-impl Basin {
-    /// The sample at depth `d` (m) and roll `dr` from the node's: a cubic in `√d` through the
-    /// four nearest samples; `None` beyond the valid ones.
-    fn sample(&self, d: f64, dr: f64) -> Option<Sample> {
-        let u = DEPTHS as f64 * (d / DEPTH_MAX_M).sqrt();
-        if self.valid < 3 || u > self.valid as f64 {
-            return None;
-        }
-        let k0 = (u.floor() as usize).saturating_sub(1).min(self.valid - 3);
-        let x = u - k0 as f64;
-        let w = [
-            -(x - 1.0) * (x - 2.0) * (x - 3.0) / 6.0,
-            x * (x - 2.0) * (x - 3.0) / 2.0,
-            -x * (x - 1.0) * (x - 3.0) / 2.0,
-            x * (x - 1.0) * (x - 2.0) / 6.0,
-        ];
-        let mut out = [0.0; 8];
-        // One bounds check per slice, then fixed-size rows (the same sums in the same order).
-        let (samples, slopes) = (&self.samples[k0..k0 + 4], &self.slopes[k0..k0 + 4]);
-        for ((wi, s), ds) in w.iter().zip(samples).zip(slopes) {
-            for ((o, x), dx) in out.iter_mut().zip(s).zip(ds) {
-                *o += wi * (x + dr * dx);
-            }
-        }
-        Some(out)
-    }
-}
-
-/// Tracks: the basins of two nodes matched along S (`u8::MAX`: absent at that node).
-type Tracks = [(u8, u8); 2 * MAX_BASINS];
-
-/// The basins of `a` and `b` aligned in order along S, a pair matched where their minima lie
-/// within [`MATCH_GAP_M`] (the alignment of least total distance, a gap costing that much).
-fn align(a: &NodeView<'_>, b: &NodeView<'_>) -> (Tracks, usize) {
-    let mut out = [(u8::MAX, u8::MAX); 2 * MAX_BASINS];
-    let (n, m) = (a.len(), b.len());
-    if n == m && (0..n).all(|i| (a.s(i) - b.s(i)).abs() < MATCH_GAP_M) {
-        for (i, o) in out.iter_mut().enumerate().take(n) {
-            *o = (i as u8, i as u8);
-        }
-        return (out, n);
-    }
-    // Edit distance: cost[i][j] aligns the first i of a with the first j of b.
-    let mut cost = [[0.0f64; MAX_BASINS + 1]; MAX_BASINS + 1];
-    for i in 0..=n {
-        for j in 0..=m {
-            cost[i][j] = match (i, j) {
-                (0, _) | (_, 0) => (i + j) as f64 * MATCH_GAP_M,
-                _ => {
-                    let d = (a.s(i - 1) - b.s(j - 1)).abs();
-                    let pair = if d < MATCH_GAP_M {
-                        cost[i - 1][j - 1] + d
-                    } else {
-                        f64::INFINITY
-                    };
-                    pair.min(cost[i - 1][j] + MATCH_GAP_M)
-                        .min(cost[i][j - 1] + MATCH_GAP_M)
-                }
+    /// The split cells (docs/model.md §12.9): on S1002/60E1 at 1:40 some cells of the rigid
+    /// roll's layer at the flange root fail their check while a half of them holds; a pose in
+    /// such a half is interpolated on it — no longer handed to the direct search — and agrees
+    /// with the direct search within the check's own tolerance ([`CELL_LOAD_TOLERANCE`] and
+    /// 20 N, raildyn's choice), at depths the check does not sample.
+    #[test]
+    fn a_failing_cell_s_half_that_holds_is_interpolated_and_agrees() {
+        let c = s1002_on_60e1_1_40();
+        let ws = c.wheelset();
+        let stiffness = steel();
+        let sigma = 1.0;
+        let strips = WheelStrips::new(ws, sigma);
+        let cx = Context {
+            ws,
+            strips: &strips,
+            stiffness: &stiffness,
+            reduction: 1.0,
+        };
+        let table = WheelTable::new(ws, sigma);
+        let centre = (NODE_RANGE_M / NODE_M).round() as usize;
+        let k = ROLL_LAYERS_HALF;
+        let mut checked = 0;
+        for j in centre - 100..centre + 100 {
+            let (Some(na), Some(nb)) = (table.node(&cx, j, k), table.node(&cx, j + 1, k)) else {
+                continue;
             };
-        }
-    }
-    let (mut i, mut j, mut k) = (n, m, 0);
-    let mut rev = [(u8::MAX, u8::MAX); 2 * MAX_BASINS];
-    while i > 0 || j > 0 {
-        let here = cost[i][j];
-        if i > 0 && j > 0 {
-            let d = (a.s(i - 1) - b.s(j - 1)).abs();
-            if d < MATCH_GAP_M && here == cost[i - 1][j - 1] + d {
-                rev[k] = ((i - 1) as u8, (j - 1) as u8);
-                (i, j, k) = (i - 1, j - 1, k + 1);
+            let u0 = table.u_first + j as f64 * NODE_M;
+            if table.span_agrees(&cx, u0, NODE_M, na, nb) {
                 continue;
             }
-        }
-        if i > 0 && (j == 0 || here == cost[i - 1][j] + MATCH_GAP_M) {
-            rev[k] = ((i - 1) as u8, u8::MAX);
-            (i, k) = (i - 1, k + 1);
-        } else {
-            rev[k] = (u8::MAX, (j - 1) as u8);
-            (j, k) = (j - 1, k + 1);
-        }
-    }
-    for q in 0..k {
-        out[q] = rev[k - 1 - q];
-    }
-    (out, k)
-}
-
-/// A minimum or maximum along u_O at `t`: the cubic through both nodes' values and slopes;
-/// where one node has none, the other's line (a basin born or gone inside the cell: whether it
-/// is wet decides whether the cell's interpolation holds, and its minimum moves with the
-/// rail's slope under it, as on the flange at 2.7 per unit of `u_O`).
-fn along(x: Option<(f64, f64)>, y: Option<(f64, f64)>, t: f64) -> Option<f64> {
-    match (x, y) {
-        (Some((g0, m0)), Some((g1, m1))) => {
-            let (t2, t3) = (t * t, t * t * t);
-            Some(
-                g0 * (2.0 * t3 - 3.0 * t2 + 1.0)
-                    + m0 * NODE_M * (t3 - 2.0 * t2 + t)
-                    + g1 * (3.0 * t2 - 2.0 * t3)
-                    + m1 * NODE_M * (t3 - t2),
-            )
-        }
-        (Some((g, m)), None) => Some(g + m * NODE_M * t),
-        (None, Some((g, m))) => Some(g - m * NODE_M * (1.0 - t)),
-        (None, None) => None,
-    }
-}
-
-/// A track's minimum G at `t` between nodes `a` and `b`.
-fn track_minimum(a: &NodeView<'_>, b: &NodeView<'_>, track: (u8, u8), t: f64) -> Option<f64> {
-    let idx = |i: u8| (i != u8::MAX).then_some(i as usize);
-    along(
-        idx(track.0).map(|i| (a.g(i), a.dg_du(i))),
-        idx(track.1).map(|i| (b.g(i), b.dg_du(i))),
-        t,
-    )
-}
-
-/// The pieces and cuts of the tracks interpolated at `t` between nodes `a` and `b` at level
-/// `level`: each track's minimum and maxima interpolated, its integrals at the depth below
-/// its interpolated minimum on both nodes (a basin's shape changes slowly along `u_O`, its
-/// depth at a fixed level fast, as on the flange), then interpolated; `None` where a depth
-/// lies beyond a node's samples.
-fn pieces(
-    a: &NodeView<'_>,
-    b: &NodeView<'_>,
-    tracks: &[(u8, u8)],
-    t: f64,
-    level: f64,
-    rho: f64,
-    scratch: &mut ElasticScratch,
-) -> Option<()> {
-    let (pieces, cuts) = (&mut scratch.pieces, &mut scratch.cuts);
-    pieces.clear();
-    cuts.clear();
-    let idx = |i: u8| (i != u8::MAX).then_some(i as usize);
-    // The cut before the next kept track (the largest since the last kept one), and the last
-    // track's peak.
-    let mut pending: f64 = 0.0;
-    let mut last_peak = 0.0;
-    for (k, &(ia, ib)) in tracks.iter().enumerate() {
-        let d = level - track_minimum(a, b, (ia, ib), t)?;
-        let (ia, ib) = (idx(ia), idx(ib));
-        let peak = d.max(0.0) * rho;
-        if k > 0 {
-            let (pa, pb) = (idx(tracks[k - 1].0), idx(tracks[k - 1].1));
-            // The maximum between this track and the last, where a node has both.
-            let va = pa.zip(ia).map(|(p, _)| (a.valley(p), a.dvalley_du(p)));
-            let vb = pb.zip(ib).map(|(p, _)| (b.valley(p), b.dvalley_du(p)));
-            let w = match along(va, vb, t) {
-                Some(v) if v.is_finite() && level > v => {
-                    cut_weight((level - v) * rho, peak.min(last_peak))
-                }
-                _ => 1.0,
+            let Some(split) = table.split(&cx, j, k, na, nb) else {
+                continue;
             };
-            pending = pending.max(w);
-        }
-        last_peak = peak;
-        if d <= 0.0 {
-            continue;
-        }
-        // A wet basin on one node alone (born or gone between the two, or moved too far
-        // along S to be matched): the direct search.
-        let (xa, xb) = (a.sample(ia?, d)?, b.sample(ib?, d)?);
-        let lin = |q: usize| (1.0 - t) * xa[q] + t * xb[q];
-        let int = Integrals {
-            load: lin(0),
-            moment: lin(1),
-            sin: lin(2),
-            cos: lin(3),
-            a: lin(4),
-            b: lin(5),
-        };
-        if int.load.is_nan() || int.load <= 0.0 {
-            continue;
-        }
-        // A centre outside the patch's extent (interpolated integrals of a nearly empty
-        // patch): the direct search.
-        let (from, to) = (lin(6), lin(7));
-        let centre = int.moment / int.load;
-        if !(centre >= from - MATCH_GAP_M && centre <= to + MATCH_GAP_M) {
-            return None;
-        }
-        let piece = Piece {
-            int,
-            peak,
-            from,
-            to,
-        };
-        match pieces.last_mut() {
-            Some(prev) if pending == 0.0 => *prev = prev.merged(&piece),
-            Some(_) => {
-                cuts.push(pending);
-                pieces.push(piece);
+            for (half, t) in [(0, 0.3), (1, 0.7)] {
+                if !split.agrees[half] {
+                    continue;
+                }
+                let u = u0 + t * NODE_M;
+                let roll = table.rigid_roll(&cx, j).unwrap() * (1.0 - t)
+                    + table.rigid_roll(&cx, j + 1).unwrap() * t;
+                let at_level = pose_at(ws, sigma, u, roll, 1.0);
+                for d in [2e-5, 8e-5, 2e-4] {
+                    let mut st = ElasticScratch::default();
+                    let deepest = {
+                        let (a, b) = if half == 0 {
+                            (na, &split.mid)
+                        } else {
+                            (&split.mid, nb)
+                        };
+                        let th = if half == 0 { 2.0 * t } else { 2.0 * t - 1.0 };
+                        Span::new(a, b, 0.5 * NODE_M, roll).unwrap().deepest(th)
+                    };
+                    let pose = WheelPose {
+                        height: at_level.height - (deepest + d),
+                        ..at_level
+                    };
+                    let sum = |st: &ElasticScratch| st.pieces.iter().map(|p| p.int.load).sum();
+                    assert!(
+                        table.evaluate(&cx, &pose, roll, &mut st).is_some(),
+                        "cell {j}, half {half}, depth {d}: handed to the direct search"
+                    );
+                    let lt: f64 = sum(&st);
+                    strips.evaluate(ws, &stiffness, &pose, &mut st).unwrap();
+                    let ld: f64 = sum(&st);
+                    assert!(
+                        (lt - ld).abs() <= CELL_LOAD_TOLERANCE * ld + 20.0,
+                        "cell {j}, half {half}, depth {d}: {lt} N against {ld} N"
+                    );
+                    checked += 1;
+                }
             }
-            None => pieces.push(piece),
         }
-        pending = 0.0;
+        assert!(checked >= 6, "{checked} poses in halves that hold");
     }
-    Some(())
 }

@@ -140,7 +140,8 @@ pub fn kalker_coefficients(a_over_b: f64, nu: f64) -> Result<KalkerCoefficients,
 /// The table's [C11, C22, C23, C33] at `g` (0.1 ≤ g ≤ 1) and ν.
 fn table_at(table: &[[[f64; 3]; 4]; 10], g: f64, nu: f64) -> [f64; 4] {
     // Rows at g = 0.1·(i + 1); interpolate linearly between rows i and i + 1.
-    let i = ((10.0 * g).floor() as usize).clamp(1, 9) - 1;
+    // g > 0: the cast is the floor.
+    let i = (((10.0 * g) as usize).clamp(1, 9)) - 1;
     let fac = 10.0 * g - (i + 1) as f64;
     let mut c = [0.0; 4];
     for (k, ck) in c.iter_mut().enumerate() {

@@ -187,9 +187,14 @@ fn patches(
 /// them: a derailment by flange climbing, or a flange impact whose rebound needs the
 /// wheelset's vertical and roll inertia, which this model leaves out (module documentation).
 /// Seen on the restrained wheelset at 50 m/s on S1002/60E1 without rail inclination
-/// (docs/model.md §13.4). Asked after the wheel-lift check, which takes a NaN load.
+/// (docs/model.md §13.4). Asked before the wheel-lift check: a wheel without a patch (whose
+/// empty sum is −0) or with a NaN load carries nothing.
 fn flange_climb(patches: &[WheelPatches; 2]) -> Option<DynamicsError> {
-    let loads = [patches[0].normal_force_n(), patches[1].normal_force_n()];
+    let load = |j: usize| {
+        let n: f64 = patches[j].normal_force_n();
+        if n > 0.0 { n } else { 0.0 }
+    };
+    let loads = [load(0), load(1)];
     let j = usize::from(loads[1] > loads[0]);
     let heaviest = patches[j]
         .iter()
@@ -350,6 +355,12 @@ impl WheelsetModel<'_> {
                 best = (scaled(&r), *x);
             }
         }
+        // The more loaded wheel on its flange: it climbs it, whether or not the other wheel
+        // has lifted yet (the climb is the cause; which of the two a failed iteration shows
+        // last depends on where its last step went, docs/model.md §13.4).
+        if let Some(climb) = flange_climb(found) {
+            return Err(climb);
+        }
         // Without a patch on one wheel (or with under LIFT_SHARE of the load) both balances
         // rest on the other wheel alone, their Jacobian near singular: where its patches cannot
         // carry the load's roll moment the wheelset rolls over (wheel lift).
@@ -359,9 +370,6 @@ impl WheelsetModel<'_> {
             return Err(DynamicsError::WheelLift {
                 wheel: wheel_name(j),
             });
-        }
-        if let Some(climb) = flange_climb(found) {
-            return Err(climb);
         }
         Err(DynamicsError::Balance(
             "the vertical and roll balance did not converge",

@@ -1,20 +1,27 @@
 //! The check of a cell of the elastic contact's table (`contact::elastic_table`) against the
-//! direct search, on the cell's first use.
+//! direct search, on the cell's (or its half's) first use.
 
 use super::{
-    CELL_LOAD_TOLERANCE, CELL_POSITION_TOLERANCE_M, Context, NODE_M, Node, NodeView, WheelTable,
-    align, pieces, pose_at, track_minimum,
+    CELL_LOAD_TOLERANCE, CELL_POSITION_TOLERANCE_M, Context, Node, Span, WheelTable, pose_at,
 };
 use crate::contact::elastic_strips::{ElasticScratch, WheelPose};
 
 impl WheelTable {
-    /// Whether cell j's interpolation at its quarter points along `u_O` (at the rolls between
+    /// Whether the interpolation between nodes `na` and `nb` — a cell from `u_O` = `u0` (m),
+    /// `width` wide, or a half of one — at its quarter points along `u_O` (at the rolls between
     /// its nodes' there) agrees with the direct search at depths from 2 µm to 0.3 mm below the
-    /// interpolated deepest minimum: the load within [`CELL_LOAD_TOLERANCE`] (and 20 N), its centre along S within
-    /// [`CELL_POSITION_TOLERANCE_M`]. A cell where the basins change faster than the nodes
-    /// resolve (a conformal stretch where the minimum runs along the wheel) fails and is
-    /// evaluated directly.
-    pub(super) fn cell_agrees(&self, cx: &Context<'_>, j: usize, na: &Node, nb: &Node) -> bool {
+    /// interpolated deepest minimum: the load within [`CELL_LOAD_TOLERANCE`] (and 20 N), its
+    /// centre along S within [`CELL_POSITION_TOLERANCE_M`]. Where the basins change faster than
+    /// the nodes resolve (a conformal stretch where the minimum runs along the wheel) a cell
+    /// fails and is split; a half that fails too is evaluated directly.
+    pub(super) fn span_agrees(
+        &self,
+        cx: &Context<'_>,
+        u0: f64,
+        width: f64,
+        na: &Node,
+        nb: &Node,
+    ) -> bool {
         let mut st = ElasticScratch::default();
         let sums = |st: &ElasticScratch| {
             st.pieces
@@ -23,19 +30,15 @@ impl WheelTable {
         };
         for t in [0.25, 0.5, 0.75] {
             let roll = (1.0 - t) * na.roll + t * nb.roll;
-            let u = self.u_first + (j as f64 + t) * NODE_M;
-            let (Some(a), Some(b)) = (NodeView::at(na, roll), NodeView::at(nb, roll)) else {
+            let u = u0 + t * width;
+            let Some(span) = Span::new(na, nb, width, roll) else {
                 return false;
             };
-            let (tracks, n) = align(&a, &b);
-            let tracks = &tracks[..n];
-            let deepest = (0..n)
-                .filter_map(|k| track_minimum(&a, &b, tracks[k], t))
-                .fold(f64::INFINITY, f64::min);
+            let deepest = span.deepest(t);
             let pose = pose_at(cx.ws, self.sigma, u, roll, cx.reduction);
             for d in [2e-6, 1e-5, 4e-5, 1.2e-4, 3e-4] {
                 let level = deepest + d;
-                if pieces(&a, &b, tracks, t, level, cx.reduction, &mut st).is_none() {
+                if span.pieces(t, level, cx.reduction, &mut st).is_none() {
                     continue;
                 }
                 let (lt, mt) = sums(&st);
