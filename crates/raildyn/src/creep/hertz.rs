@@ -13,6 +13,7 @@
 
 use super::{CreepError, positive};
 use crate::invalid::InvalidInput;
+use crate::numerics::cube_root::cube_root;
 use crate::numerics::elliptic::{Elliptic, complete_elliptic};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -65,7 +66,8 @@ fn table() -> &'static [(f64, f64)] {
 /// Semi-axis ratio `g = short/long` for a curvature ratio `max/min ≥ 1`, with the integrals at it.
 ///
 /// A cubic Hermite table of `ln g` against `ln ratio` gives `g` to about 1e-7; one Newton step
-/// with the table's slope takes it to rounding, and the integrals are evaluated there.
+/// with the table's slope takes it to rounding, and the integrals there follow from those of
+/// the table's `g` to first order.
 pub fn axis_ratio(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError> {
     let x = curvature_ratio.ln();
     if !(curvature_ratio.is_finite() && curvature_ratio >= 1.0) || x >= X_MAX {
@@ -100,7 +102,23 @@ pub fn axis_ratio(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError> {
     }
     let residual = ((el0.k - el0.d) / (g0 * g0 * el0.d)).ln() - x;
     let g = (ln_g - residual * slope).exp().min(1.0);
-    let el = complete_elliptic(g).ok_or_else(fail)?;
+    // The integrals at g from those at g0, to first order in Δg (about 1e-7 of g, the
+    // table's error: the second order is below 1e-13 of them), with
+    // dK/dg = −(K − D)/g, dE/dg = g·D and dD/dg = (g·D − (K − D)/g)/k² (from
+    // dK/dk = k(K − D)/k'², dE/dk = −k·D, dk/dg = −g/k, k' = g). The last one cancels as
+    // k → 0: near the circle the integrals are evaluated again.
+    let k2 = (1.0 - g0) * (1.0 + g0);
+    if k2 < 1e-4 {
+        let el = complete_elliptic(g).ok_or_else(fail)?;
+        return Ok((g, el));
+    }
+    let dg = g - g0;
+    let dk = -(el0.k - el0.d) / g0;
+    let el = Elliptic {
+        k: el0.k + dk * dg,
+        e: el0.e + g0 * el0.d * dg,
+        d: el0.d + (g0 * el0.d + dk) / k2 * dg,
+    };
     Ok((g, el))
 }
 
@@ -252,10 +270,10 @@ pub fn hertz(
         (b_per_m, a_per_m)
     };
     let (g, el) = axis_ratio(large / small)?;
-    let m = (2.0 * el.e / (PI * g * g)).cbrt();
+    let m = cube_root(2.0 * el.e / (PI * g * g));
     let n = m * g;
     let nu2 = 1.0 - poisson_ratio * poisson_ratio;
-    let c = (3.0 * normal_load_n * nu2 / (2.0 * youngs_modulus_pa * (a_per_m + b_per_m))).cbrt();
+    let c = cube_root(3.0 * normal_load_n * nu2 / (2.0 * youngs_modulus_pa * (a_per_m + b_per_m)));
     let (long, short) = (m * c, n * c);
     // The long semi-axis lies along the direction of the smaller curvature.
     let (a, b) = if a_per_m <= b_per_m {
@@ -292,7 +310,7 @@ pub fn hertz_at_approach(
     positive("approach_m", approach_m)?;
     let unit = hertz(a_per_m, b_per_m, 1.0, youngs_modulus_pa, poisson_ratio)?;
     let n = (approach_m / unit.approach_m).powf(1.5);
-    let s = n.cbrt();
+    let s = cube_root(n);
     Ok(HertzContact {
         a_m: unit.a_m * s,
         b_m: unit.b_m * s,
@@ -333,13 +351,16 @@ mod tests {
     #[test]
     fn table_matches_the_direct_solve() {
         // The Hermite table with one Newton step agrees with the direct secant solve to 1e-12
-        // over curvature ratios 1 … 6e7 (and falls back to it beyond).
+        // over curvature ratios 1 … 6e7 (and falls back to it beyond), and so do the
+        // integrals carried to its g to first order (K, E, D: 1e-12).
         for i in 0..4000 {
             let ratio = (i as f64 * 18.5 / 4000.0).exp();
             let (g, el) = axis_ratio(ratio).unwrap();
             let (gd, eld) = axis_ratio_direct(ratio).unwrap();
             assert!((g - gd).abs() < 1e-12 * gd, "ratio {ratio}: {g} vs {gd}");
-            assert!((el.e - eld.e).abs() < 1e-11 * eld.e);
+            for (a, b) in [(el.k, eld.k), (el.e, eld.e), (el.d, eld.d)] {
+                assert!((a - b).abs() < 1e-12 * b, "ratio {ratio}: {a} vs {b}");
+            }
         }
     }
 }

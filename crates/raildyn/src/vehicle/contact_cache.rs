@@ -48,7 +48,7 @@ impl CreepModel {
         let scaled = cache
             .filter(|c| hit.is_none() && c.key[..2] == key[..2] && key[2] > 0.0 && c.key[2] > 0.0)
             .map(|c| {
-                let s = (key[2] / c.key[2]).cbrt();
+                let s = crate::numerics::cube_root::cube_root(key[2] / c.key[2]);
                 let s2 = s * s;
                 let k = c.coefficients;
                 let coefficients = if given.is_some() {
