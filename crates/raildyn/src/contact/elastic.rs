@@ -151,7 +151,8 @@ impl ElasticProfileContact {
         scratch: &mut ElasticScratch,
     ) -> Result<WheelPatches, ContactError> {
         let mut out = WheelPatches::NONE;
-        self.wheel_by(sigma, pose, widening_m, scratch, true, &mut out)?;
+        let roll = pose.roll_rad.sin_cos();
+        self.wheel_by(sigma, pose, widening_m, scratch, (true, roll), &mut out)?;
         Ok(out)
     }
 
@@ -166,7 +167,24 @@ impl ElasticProfileContact {
         scratch: &mut ElasticScratch,
         out: &mut WheelPatches,
     ) -> Result<(), ContactError> {
-        self.wheel_by(sigma, pose, widening_m, scratch, true, out)
+        let roll = pose.roll_rad.sin_cos();
+        self.wheel_by(sigma, pose, widening_m, scratch, (true, roll), out)
+    }
+
+    /// Both wheels' patches (left, right) into `out`, as
+    /// [`ElasticProfileContact::wheel_on_gauge_into`] gives each (the roll's sine and cosine
+    /// taken once).
+    pub fn wheels_on_gauge_into(
+        &self,
+        pose: &WheelsetPose,
+        widening_m: f64,
+        scratch: &mut ElasticScratch,
+        out: &mut [WheelPatches; 2],
+    ) -> Result<(), ContactError> {
+        let roll = pose.roll_rad.sin_cos();
+        let [left, right] = out;
+        self.wheel_by(1.0, pose, widening_m, scratch, (true, roll), left)?;
+        self.wheel_by(-1.0, pose, widening_m, scratch, (true, roll), right)
     }
 
     /// [`ElasticProfileContact::wheel`] by the direct strip search, whether or not the contact
@@ -178,17 +196,20 @@ impl ElasticProfileContact {
         scratch: &mut ElasticScratch,
     ) -> Result<WheelPatches, ContactError> {
         let mut out = WheelPatches::NONE;
-        self.wheel_by(sigma, pose, 0.0, scratch, false, &mut out)?;
+        let roll = pose.roll_rad.sin_cos();
+        self.wheel_by(sigma, pose, 0.0, scratch, (false, roll), &mut out)?;
         Ok(out)
     }
 
+    /// Wheel `sigma`'s patches at `pose` into `out`: from the table where `table` and it has
+    /// the pose; `(sin ψ, cos ψ)` of the pose's roll.
     fn wheel_by(
         &self,
         sigma: f64,
         pose: &WheelsetPose,
         widening_m: f64,
         scratch: &mut ElasticScratch,
-        table: bool,
+        (table, (sin_roll, cos_roll)): (bool, (f64, f64)),
         out: &mut WheelPatches,
     ) -> Result<(), ContactError> {
         let outside = |reason| ContactError::OutsideDomain {
@@ -206,7 +227,6 @@ impl ElasticProfileContact {
             });
         }
         let side = self.wheelset.side(sigma);
-        let (sin_roll, cos_roll) = pose.roll_rad.sin_cos();
         let wheel_pose = WheelPose {
             sigma,
             base: sigma * pose.y_m - (side.y_rail + 0.5 * widening_m),

@@ -177,7 +177,12 @@ const STEP: f64 = 1e-6;
 /// The contact point of wheel `sigma` from the wheelset centre, rolled by `roll` (as
 /// `wheelset::point_forces` places it).
 pub(super) fn contact_point(sigma: f64, w: &WheelContact, roll: f64) -> [f64; 3] {
-    let (sp, cp) = roll.sin_cos();
+    contact_point_at(sigma, w, roll.sin_cos())
+}
+
+/// [`contact_point`] from the roll's `(sin ψ, cos ψ)` (taken once for all the patches).
+#[inline]
+pub(super) fn contact_point_at(sigma: f64, w: &WheelContact, (sp, cp): (f64, f64)) -> [f64; 3] {
     let e = sigma * w.lateral_position_m;
     [
         w.longitudinal_position_m,
@@ -262,7 +267,7 @@ impl WheelsetModel<'_> {
             let sigma = if j == 0 { 1.0 } else { -1.0 };
             for p in wheel.iter().take(if all_points { usize::MAX } else { 1 }) {
                 let c = &p.coefficients;
-                let d = contact_point(sigma, &p.contact, roll);
+                let d = contact_point_at(sigma, &p.contact, (sp, cp));
                 let rot = [
                     axle[1] * d[2] - axle[2] * d[1],
                     axle[2] * d[0] - axle[0] * d[2],

@@ -16,7 +16,7 @@
 //! the elastic ones by the change of the contact's deflection along the motion.
 
 use super::dynamics::{
-    DynamicsError, WheelsetEquations, WheelsetModel, WheelsetMotion, contact_point,
+    DynamicsError, WheelsetEquations, WheelsetModel, WheelsetMotion, contact_point_at,
 };
 use super::wheelset::{Motion, WheelsetForces};
 use super::wheelset_elastic::{ElasticState, elastic_wheelset_forces_into, static_sink_m};
@@ -133,6 +133,7 @@ pub(super) struct RigidStart<'c> {
 /// stiffness is switched off, as `wheelset::point_forces` puts them).
 fn normal_resultant(patches: &[WheelPatches; 2], roll: f64, gravitational: bool) -> [f64; 2] {
     let mut out = [0.0; 2];
+    let roll = roll.sin_cos();
     for (j, wheel) in patches.iter().enumerate() {
         let sigma = if j == 0 { 1.0 } else { -1.0 };
         for p in wheel.iter() {
@@ -143,7 +144,7 @@ fn normal_resultant(patches: &[WheelPatches; 2], roll: f64, gravitational: bool)
                 [0.0, 0.0, 1.0]
             };
             let f = [0.0, p.normal_force_n * n[1], p.normal_force_n * n[2]];
-            let d = contact_point(sigma, &p.contact, roll);
+            let d = contact_point_at(sigma, &p.contact, roll);
             out[0] += f[2];
             out[1] += d[1] * f[2] - d[2] * f[1];
         }
@@ -172,12 +173,7 @@ fn patches(
     widening_m: f64,
     out: &mut [WheelPatches; 2],
 ) -> Result<(), ContactError> {
-    SCRATCH.with(|s| {
-        let mut s = s.borrow_mut();
-        let [left, right] = out;
-        elastic.wheel_on_gauge_into(1.0, pose, widening_m, &mut s, left)?;
-        elastic.wheel_on_gauge_into(-1.0, pose, widening_m, &mut s, right)
-    })
+    SCRATCH.with(|s| elastic.wheels_on_gauge_into(pose, widening_m, &mut s.borrow_mut(), out))
 }
 
 /// Where the balance fails with the more loaded wheel's heaviest patch on its flange (a contact
