@@ -62,7 +62,8 @@ impl CreepCoefficients {
         Ok(Self {
             f11_n: shear_modulus_pa * ab * c.c11,
             f22_n: shear_modulus_pa * ab * c.c22,
-            f23_n_m: shear_modulus_pa * ab.powf(1.5) * c.c23,
+            // (ab)^{3/2} as ab·√(ab): a square root instead of `powf` (within an ulp).
+            f23_n_m: shear_modulus_pa * (ab * ab.sqrt()) * c.c23,
             f33_n_m2: shear_modulus_pa * ab * ab * c33,
         })
     }

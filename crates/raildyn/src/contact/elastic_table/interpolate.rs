@@ -45,28 +45,41 @@ impl<'a> NodeView<'a> {
         self.node.basins[i].dvalley_du
     }
 
-    fn sample(&self, i: usize, d: f64) -> Option<Sample> {
-        self.node.basins[i].sample(d, self.dr)
+    fn basin(&self, i: usize) -> &Basin {
+        &self.node.basins[i]
     }
 }
 
-impl Basin {
-    /// The sample at depth `d` (m) and roll `dr` from the node's: a cubic in `√d` through the
-    /// four nearest samples; `None` beyond the valid ones.
-    fn sample(&self, d: f64, dr: f64) -> Option<Sample> {
-        let u = DEPTHS as f64 * (d / DEPTH_MAX_M).sqrt();
-        if self.valid < 3 || u > self.valid as f64 {
-            return None;
-        }
-        // u ≥ 0 (or NaN, cast to 0 as its floor is): the cast is the floor.
-        let k0 = (u as usize).saturating_sub(1).min(self.valid - 3);
-        let x = u - k0 as f64;
-        let w = [
+/// The depth coordinate of depth `d` (m): `u = K·√(d/d_max)`, the samples' index.
+fn depth_coordinate(d: f64) -> f64 {
+    DEPTHS as f64 * (d / DEPTH_MAX_M).sqrt()
+}
+
+/// The first of the four samples of the cubic in `√d` at depth coordinate `u`, and its
+/// weights, for a basin with samples `0..=valid`; `None` beyond them. Two basins with the same
+/// `valid` share them (the two nodes of a track at the same depth).
+fn weights(u: f64, valid: usize) -> Option<(usize, [f64; 4])> {
+    if valid < 3 || u > valid as f64 {
+        return None;
+    }
+    // u ≥ 0 (or NaN, cast to 0 as its floor is): the cast is the floor.
+    let k0 = (u as usize).saturating_sub(1).min(valid - 3);
+    let x = u - k0 as f64;
+    Some((
+        k0,
+        [
             -(x - 1.0) * (x - 2.0) * (x - 3.0) / 6.0,
             x * (x - 2.0) * (x - 3.0) / 2.0,
             -x * (x - 1.0) * (x - 3.0) / 2.0,
             x * (x - 1.0) * (x - 2.0) / 6.0,
-        ];
+        ],
+    ))
+}
+
+impl Basin {
+    /// The sample at the cubic's `(k0, w)` ([`weights`]) and roll `dr` from the node's: the
+    /// cubic in `√d` through the four samples from `k0`.
+    fn sample_at(&self, (k0, w): (usize, [f64; 4]), dr: f64) -> Sample {
         let mut out = [0.0; 8];
         // One bounds check per slice, then fixed-size rows (the same sums in the same order).
         let (samples, slopes) = (&self.samples[k0..k0 + 4], &self.slopes[k0..k0 + 4]);
@@ -75,7 +88,7 @@ impl Basin {
                 *o += wi * (x + dr * dx);
             }
         }
-        Some(out)
+        out
     }
 }
 
@@ -249,7 +262,15 @@ impl<'a> Span<'a> {
             }
             // A wet basin on one node alone (born or gone between the two, or moved too far
             // along S to be matched): the direct search.
-            let (xa, xb) = (a.sample(ia?, d)?, b.sample(ib?, d)?);
+            let (ba, bb) = (a.basin(ia?), b.basin(ib?));
+            let u = depth_coordinate(d);
+            let wa = weights(u, ba.valid)?;
+            let wb = if bb.valid == ba.valid {
+                wa
+            } else {
+                weights(u, bb.valid)?
+            };
+            let (xa, xb) = (ba.sample_at(wa, a.dr), bb.sample_at(wb, b.dr));
             let lin = |q: usize| (1.0 - t) * xa[q] + t * xb[q];
             let int = Integrals {
                 load: lin(0),
