@@ -151,8 +151,7 @@ impl ElasticProfileContact {
         scratch: &mut ElasticScratch,
     ) -> Result<WheelPatches, ContactError> {
         let mut out = WheelPatches::NONE;
-        let roll = pose.roll_rad.sin_cos();
-        self.wheel_by(sigma, pose, widening_m, scratch, (true, roll), &mut out)?;
+        self.wheel_on_gauge_into(sigma, pose, widening_m, scratch, &mut out)?;
         Ok(out)
     }
 

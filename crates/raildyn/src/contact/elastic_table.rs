@@ -125,6 +125,18 @@ struct Split {
     agrees: [bool; 2],
 }
 
+impl Split {
+    /// The half of the cell from `na` to `nb` that holds `t` (0 … 1 along the cell): its nodes,
+    /// `t` along it, and its index (0 the first).
+    fn half<'a>(&'a self, na: &'a Node, nb: &'a Node, t: f64) -> (&'a Node, &'a Node, f64, usize) {
+        if t < 0.5 {
+            (na, &self.mid, 2.0 * t, 0)
+        } else {
+            (&self.mid, nb, 2.0 * t - 1.0, 1)
+        }
+    }
+}
+
 /// What building and evaluating a table needs of the contact.
 pub(super) struct Context<'a> {
     pub ws: &'a ProfileWheelset,
@@ -185,8 +197,8 @@ impl WheelTable {
         *self.rigid[j].get_or_init(|| build::rigid_roll(cx.ws, self.sigma, u))
     }
 
-    /// The roll of layer k at `u_O` = `u` (m): the rigid roll there (`rigid`) and the layer's
-    /// offset from it.
+    /// The roll of layer k where the rigid contact's roll is `rigid` (rad): that roll and the
+    /// layer's offset from it.
     fn layer_roll(rigid: f64, k: usize) -> f64 {
         rigid + (k as f64 - ROLL_LAYERS_HALF as f64) * ROLL_LAYER_RAD
     }
@@ -286,11 +298,7 @@ impl WheelTable {
         let split = self.halves[i]
             .get_or_init(|| self.split(cx, j, k, na, nb))
             .as_ref()?;
-        let (a, b, th, half) = if t < 0.5 {
-            (na, &split.mid, 2.0 * t, 0)
-        } else {
-            (&split.mid, nb, 2.0 * t - 1.0, 1)
-        };
+        let (a, b, th, half) = split.half(na, nb, t);
         if !split.agrees[half] {
             return None;
         }
@@ -390,17 +398,10 @@ mod tests {
                 let roll = table.rigid_roll(&cx, j).unwrap() * (1.0 - t)
                     + table.rigid_roll(&cx, j + 1).unwrap() * t;
                 let at_level = pose_at(ws, sigma, u, roll, 1.0);
+                let (a, b, th, _) = split.half(na, nb, t);
+                let deepest = Span::new(a, b, 0.5 * NODE_M, roll).unwrap().deepest(th);
                 for d in [2e-5, 8e-5, 2e-4] {
                     let mut st = ElasticScratch::default();
-                    let deepest = {
-                        let (a, b) = if half == 0 {
-                            (na, &split.mid)
-                        } else {
-                            (&split.mid, nb)
-                        };
-                        let th = if half == 0 { 2.0 * t } else { 2.0 * t - 1.0 };
-                        Span::new(a, b, 0.5 * NODE_M, roll).unwrap().deepest(th)
-                    };
                     let pose = WheelPose {
                         height: at_level.height - (deepest + d),
                         ..at_level
@@ -421,6 +422,8 @@ mod tests {
                 }
             }
         }
+        // raildyn's own count (2026-12-17, docs/model.md §12.9): three halves hold on this
+        // wheel, nine poses; at least two of them must stay covered.
         assert!(checked >= 6, "{checked} poses in halves that hold");
     }
 }

@@ -106,7 +106,9 @@ pub fn axis_ratio(curvature_ratio: f64) -> Result<(f64, Elliptic), CreepError> {
     // table's error: the second order is below 1e-13 of them), with
     // dK/dg = −(K − D)/g, dE/dg = g·D and dD/dg = (g·D − (K − D)/g)/k² (from
     // dK/dk = k(K − D)/k'², dE/dk = −k·D, dk/dg = −g/k, k' = g). The last one cancels as
-    // k → 0: near the circle the integrals are evaluated again.
+    // k → 0, losing about ε/k² of the derivative term: below k² = 1e-4 (g above 0.99995; a
+    // conservative choice of raildyn's — there the loss is 2e-12 of a term that is itself
+    // about Δg/g = 1e-7 of D), the integrals are evaluated again.
     let k2 = (1.0 - g0) * (1.0 + g0);
     if k2 < 1e-4 {
         let el = complete_elliptic(g).ok_or_else(fail)?;

@@ -151,10 +151,11 @@ fn align(a: &NodeView<'_>, b: &NodeView<'_>) -> (Tracks, usize) {
     (out, k)
 }
 
-/// A minimum or maximum along u_O at `t` between two nodes `width` apart (m): the cubic through both nodes' values and slopes;
-/// where one node has none, the other's line (a basin born or gone inside the cell: whether it
-/// is wet decides whether the cell's interpolation holds, and its minimum moves with the
-/// rail's slope under it, as on the flange at 2.7 per unit of `u_O`).
+/// A minimum or maximum along u_O at `t` between two nodes `width` apart (m): the cubic
+/// through both nodes' values and slopes; where one node has none, the other's line (a basin
+/// born or gone inside the cell: whether it is wet decides whether the cell's interpolation
+/// holds, and its minimum moves with the rail's slope under it, as on the flange at 2.7 per
+/// unit of `u_O`).
 fn along(x: Option<(f64, f64)>, y: Option<(f64, f64)>, t: f64, width: f64) -> Option<f64> {
     match (x, y) {
         (Some((g0, m0)), Some((g1, m1))) => {
@@ -198,7 +199,6 @@ impl<'a> Span<'a> {
     }
 
     /// A track's minimum G at `t`.
-    #[inline]
     fn track_minimum(&self, track: (u8, u8), t: f64) -> Option<f64> {
         let idx = |i: u8| (i != u8::MAX).then_some(i as usize);
         let (a, b) = (&self.a, &self.b);
@@ -219,10 +219,10 @@ impl<'a> Span<'a> {
     }
 
     /// The pieces and cuts of the tracks interpolated at `t` at level `level` (m; `rho` the
-    /// penetration's reduction factor): each track's minimum and maxima interpolated, its integrals at the depth below
-    /// its interpolated minimum on both nodes (a basin's shape changes slowly along `u_O`, its
-    /// depth at a fixed level fast, as on the flange), then interpolated; `None` where a depth
-    /// lies beyond a node's samples.
+    /// penetration's reduction factor): each track's minimum and maxima interpolated, its
+    /// integrals at the depth below its interpolated minimum on both nodes (a basin's shape
+    /// changes slowly along `u_O`, its depth at a fixed level fast, as on the flange), then
+    /// interpolated; `None` where a depth lies beyond a node's samples.
     pub(super) fn pieces(
         &self,
         t: f64,
