@@ -58,7 +58,7 @@ fn free_wheelsets_sit_at_the_pure_rolling_offset() {
         "primary.longitudinal_stiffness_n_m=0",
         "primary.lateral_stiffness_n_m=0",
     ]);
-    assert!((r.pure_rolling_offset_m + 2.25e-3).abs() < 1e-9);
+    assert!((r.pure_rolling_offset_m.expect("y0 of eq. (10)") + 2.25e-3).abs() < 1e-9);
     for w in &r.wheelsets {
         assert!(
             (w.lateral_m / -2.25e-3 - 1.0).abs() < 5e-3,
@@ -110,7 +110,11 @@ fn mirror_curve_mirrors_the_solution() {
         assert!((a.lateral_m + b.lateral_m).abs() < 1e-9);
         assert!((a.yaw_rad + b.yaw_rad).abs() < 1e-9);
         assert!(
-            (a.lateral_rel_pure_rolling_outward_m - b.lateral_rel_pure_rolling_outward_m).abs()
+            (a.lateral_rel_pure_rolling_outward_m
+                .expect("y0 of eq. (10)")
+                - b.lateral_rel_pure_rolling_outward_m
+                    .expect("y0 of eq. (10)"))
+            .abs()
                 < 1e-9
         );
         assert!((a.angle_of_attack_rad - b.angle_of_attack_rad).abs() < 1e-9);
@@ -170,11 +174,27 @@ fn paper_leading_wheelset_outward_trailing_near_centre_holds() {
     for rc in ["200", "500", "1000", "3000"] {
         let r = paper(&[&format!("track.curve_radius_m={rc}")]);
         let [lead, trail] = &r.wheelsets;
-        assert!(lead.lateral_rel_pure_rolling_outward_m > 0.0, "Rc {rc}");
-        assert!(trail.lateral_rel_pure_rolling_outward_m < 0.0, "Rc {rc}");
         assert!(
-            trail.lateral_rel_pure_rolling_outward_m.abs()
-                < lead.lateral_rel_pure_rolling_outward_m
+            lead.lateral_rel_pure_rolling_outward_m
+                .expect("y0 of eq. (10)")
+                > 0.0,
+            "Rc {rc}"
+        );
+        assert!(
+            trail
+                .lateral_rel_pure_rolling_outward_m
+                .expect("y0 of eq. (10)")
+                < 0.0,
+            "Rc {rc}"
+        );
+        assert!(
+            trail
+                .lateral_rel_pure_rolling_outward_m
+                .expect("y0 of eq. (10)")
+                .abs()
+                < lead
+                    .lateral_rel_pure_rolling_outward_m
+                    .expect("y0 of eq. (10)")
         );
     }
 }
@@ -187,6 +207,7 @@ fn paper_displacement_falls_with_curve_radius_holds() {
         .map(|rc| {
             paper(&[&format!("track.curve_radius_m={rc}")]).wheelsets[0]
                 .lateral_rel_pure_rolling_outward_m
+                .expect("y0 of eq. (10)")
         })
         .collect();
     assert!(y.windows(2).all(|w| w[1] < w[0]), "{y:?}");
@@ -204,6 +225,7 @@ fn paper_displacement_grows_with_kx_holds() {
             ])
             .wheelsets[0]
                 .lateral_rel_pure_rolling_outward_m
+                .expect("y0 of eq. (10)")
         })
         .collect();
     assert!(y.windows(2).all(|w| w[1] > w[0]), "{y:?}");
@@ -224,7 +246,11 @@ fn paper_displacement_falls_with_conicity_and_small_conicity_flanges_holds() {
         .collect();
     let y: Vec<f64> = runs
         .iter()
-        .map(|r| r.wheelsets[0].lateral_rel_pure_rolling_outward_m)
+        .map(|r| {
+            r.wheelsets[0]
+                .lateral_rel_pure_rolling_outward_m
+                .expect("y0 of eq. (10)")
+        })
         .collect();
     assert!(y.windows(2).all(|w| w[1] < w[0]), "{y:?}");
     assert!(runs[0].wheelsets[0].flange_contact && runs[1].wheelsets[0].flange_contact);
@@ -255,7 +281,9 @@ fn paper_inclination_reduces_displacement_is_contradicted() {
                 ];
                 s.extend(fx.iter().map(|x| x.to_string()));
                 let s: Vec<&str> = s.iter().map(String::as_str).collect();
-                paper(&s).wheelsets[0].lateral_rel_pure_rolling_outward_m
+                paper(&s).wheelsets[0]
+                    .lateral_rel_pure_rolling_outward_m
+                    .expect("y0 of eq. (10)")
             })
             .collect();
         assert!(y[3] > y[0] * 1.5, "{fx:?}: {y:?}");

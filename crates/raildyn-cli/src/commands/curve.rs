@@ -77,7 +77,8 @@ uncompensated_acceleration_m_s2,cant_m,converged,iterations,residual\n",
         Num(r.bogie.yaw_rad),
         r.car_body_lateral_rel_bogie_m
             .map_or(String::new(), |v| Num(v).to_string()),
-        Num(r.pure_rolling_offset_m),
+        r.pure_rolling_offset_m
+            .map_or(String::new(), |v| Num(v).to_string()),
         Num(r.equivalent_conicity),
         Num(r.uncompensated_acceleration_m_s2),
         Num(r.cant_m),
@@ -92,7 +93,8 @@ uncompensated_acceleration_m_s2,cant_m,converged,iterations,residual\n",
                 if i == 0 { "leading" } else { "trailing" },
                 wh.side,
                 Num(w.lateral_m),
-                Num(w.lateral_rel_pure_rolling_outward_m),
+                w.lateral_rel_pure_rolling_outward_m
+                    .map_or(String::new(), |v| Num(v).to_string()),
                 Num(w.yaw_rad),
                 Num(w.angle_of_attack_rad),
                 w.flange_contact,
@@ -116,7 +118,7 @@ uncompensated_acceleration_m_s2,cant_m,converged,iterations,residual\n",
 fn table(r: &CurvingResult, radius: f64, speed: f64) -> String {
     let mut s = format!(
         "steady curving: Rc = {radius} m ({}), V = {speed} m/s, cant {:.1} mm, a_q = {:.3} m/s² outward\n\
-         pure-rolling offset y0 = {:.3} mm (γe = {:.4}); converged in {} iterations (residual {:.1e})\n\
+         {} (γe = {:.4} at the centre); converged in {} iterations (residual {:.1e})\n\
          bogie: lateral {:.3} mm, yaw {:.4} mrad; car body {}\n\n",
         if radius > 0.0 {
             "left-hand"
@@ -125,7 +127,13 @@ fn table(r: &CurvingResult, radius: f64, speed: f64) -> String {
         },
         r.cant_m * 1e3,
         r.uncompensated_acceleration_m_s2,
-        r.pure_rolling_offset_m * 1e3,
+        match r.pure_rolling_offset_m {
+            Some(y0) => format!("pure-rolling offset y0 = {:.3} mm", y0 * 1e3),
+            None => format!(
+                "no pure-rolling offset: the profiles' rolling-radius difference stays short of this curve's {:.3} mm",
+                r.pure_rolling_delta_r_m.abs() * 1e3
+            ),
+        },
         r.equivalent_conicity,
         r.iterations,
         r.residual,
@@ -148,7 +156,8 @@ fn table(r: &CurvingResult, radius: f64, speed: f64) -> String {
         t.row(vec![
             if i == 0 { "leading" } else { "trailing" }.to_string(),
             format!("{:.3}", w.lateral_m * 1e3),
-            format!("{:.3}", w.lateral_rel_pure_rolling_outward_m * 1e3),
+            w.lateral_rel_pure_rolling_outward_m
+                .map_or("—".to_string(), |v| format!("{:.3}", v * 1e3)),
             format!("{:.4}", w.yaw_rad * 1e3),
             format!("{:.4}", w.angle_of_attack_rad * 1e3),
             if w.flange_contact { "yes" } else { "no" }.to_string(),

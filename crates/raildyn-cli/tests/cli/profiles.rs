@@ -324,3 +324,36 @@ fn curving_on_profiles_lists_the_patches() {
         .find(|l| l.trim_start().starts_with("leading ") && l.contains("65571"));
     assert!(limits.is_some_and(|l| !l.trim_end().ends_with('—')), "{t}");
 }
+
+/// docs/model.md §5.7: on real profiles the pure-rolling offset y0 is the root of the rigid
+/// contact's Δr(y) = 2·r0·e0/Rc, not eq. (10)'s r0·e0/(γe·Rc) with the centre's γe. S1002/60E1
+/// at 1:20 has γe = 0.009 at the centre, which put y0 at −372 mm and y* at −366 mm on a 100 m
+/// curve (raildyn before 2026-12-17); y0 now lies at the contact-point jump at 6.379 mm
+/// (`raildyn contact` lists it), and y* within a millimetre of it (where Δr stays short of the
+/// curve's there is none: the unit tests of `analysis::curving`).
+#[test]
+fn the_pure_rolling_offset_on_profiles_lies_on_the_profiles() {
+    let json = |radius: &str| {
+        let o = raildyn(&[
+            "curve",
+            "--set",
+            "contact.model=profiles",
+            "--set",
+            "track.rail_inclination_rad=\"1:20\"",
+            "--radius-m",
+            radius,
+            "--format",
+            "json",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        serde_json::from_str::<serde_json::Value>(&stdout(&o)).unwrap()
+    };
+    let v = json("100");
+    let y0 = v["pure_rolling_offset_m"].as_f64().unwrap();
+    assert!((y0 + 6.379e-3).abs() < 1e-6, "{y0}");
+    assert!((v["pure_rolling_delta_r_m"].as_f64().unwrap() + 6.75e-3).abs() < 1e-12);
+    for w in v["wheelsets"].as_array().unwrap() {
+        let rel = w["lateral_rel_pure_rolling_outward_m"].as_f64().unwrap();
+        assert!(rel.abs() < 1e-3, "{rel}");
+    }
+}

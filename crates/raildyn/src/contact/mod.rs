@@ -173,6 +173,13 @@ pub trait ContactGeometry: Send + Sync {
         Ok((c.roll_rad, c.centre_height_m))
     }
 
+    /// The rolling-radius difference `Δr = r_left − r_right` of [`ContactGeometry::evaluate`]
+    /// at zero yaw alone, m (the pure-rolling offset searches it; a table evaluates two of its
+    /// columns instead of all).
+    fn delta_r_m(&self, y_m: f64) -> Result<f64, ContactError> {
+        Ok(self.evaluate(y_m, 0.0)?.delta_r_m())
+    }
+
     /// Short model name as in the config (`"two-arc-exact"`, …).
     fn name(&self) -> &'static str;
 

@@ -61,17 +61,17 @@ impl Segment {
         }
     }
 
-    /// Columns 0 and 1 (roll, height) of [`Segment::values`], the same numbers.
-    fn roll_and_height(&self, y: f64) -> (f64, f64) {
+    /// Columns `which` of [`Segment::values`], the same numbers.
+    fn some<const K: usize>(&self, y: f64, which: [usize; K]) -> [f64; K] {
         match &self.columns {
             Columns::Splines(c) => {
                 let y = y.clamp(self.lo, self.hi);
                 match c.first().and_then(|s| s.interval(y)) {
-                    Some(i) => (c[0].value_in(i, y), c[1].value_in(i, y)),
-                    None => (f64::NAN, f64::NAN),
+                    Some(i) => which.map(|j| c[j].value_in(i, y)),
+                    None => [f64::NAN; K],
                 }
             }
-            Columns::Row(row) => (row[0], row[1]),
+            Columns::Row(row) => which.map(|j| row[j]),
         }
     }
 }
@@ -439,8 +439,14 @@ impl ContactGeometry for ContactTable {
         let seg = self.segment_at(y, yaw)?;
         // Neither depends on the yaw (the table treats it to first order: it moves the contact
         // points longitudinally alone).
-        let (roll, height) = seg.roll_and_height(y);
+        let [roll, height] = seg.some(y, [0, 1]);
         Ok((roll, height - self.z_centre))
+    }
+
+    fn delta_r_m(&self, y: f64) -> Result<f64, ContactError> {
+        // The rolling radii, columns 2 and 8 of `evaluate`'s row.
+        let [left, right] = self.segment_at(y, 0.0)?.some(y, [2, 8]);
+        Ok(left - right)
     }
 
     fn name(&self) -> &'static str {

@@ -15,7 +15,7 @@
 //! let config = Config::default().with(Param::TrackCurveRadiusM, 500.0)?;
 //! let model = Model::new(config)?;
 //! let r = curving::solve(&model.bogie()?, &model.curve_case(), None)?;
-//! assert!(r.wheelsets[0].lateral_rel_pure_rolling_outward_m > 0.0); // the paper's y*11 > 0
+//! assert!(r.wheelsets[0].lateral_rel_pure_rolling_outward_m > Some(0.0)); // the paper's y*11 > 0
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 

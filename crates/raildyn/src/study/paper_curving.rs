@@ -195,10 +195,12 @@ fn solved(x: f64, r: &CurvingResult, shape: Option<(TreadShape, f64)>) -> Curvin
     let [l, t] = &r.wheelsets;
     CurvingPoint {
         x,
-        y_star_leading_outward_m: l.lateral_rel_pure_rolling_outward_m,
-        y_star_trailing_outward_m: t.lateral_rel_pure_rolling_outward_m,
-        // y0 points outward.
-        y_leading_outward_m: l.lateral_m * r.pure_rolling_offset_m.signum(),
+        // The paper's geometries always have a pure-rolling offset (NaN: a gap in the plot,
+        // as for a failed point).
+        y_star_leading_outward_m: l.lateral_rel_pure_rolling_outward_m.unwrap_or(f64::NAN),
+        y_star_trailing_outward_m: t.lateral_rel_pure_rolling_outward_m.unwrap_or(f64::NAN),
+        // Δr of pure rolling has the sign of y0: outward.
+        y_leading_outward_m: l.lateral_m * r.pure_rolling_delta_r_m.signum(),
         yaw_leading_rad: l.yaw_rad,
         yaw_trailing_rad: t.yaw_rad,
         flange_contact: l.flange_contact || t.flange_contact,

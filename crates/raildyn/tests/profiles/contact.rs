@@ -172,6 +172,24 @@ fn s1002_on_60e1_table_reports_its_contact_jumps() {
     // And the table refuses a shift beyond its range instead of extrapolating.
     use raildyn::contact::ContactGeometry;
     assert!(table.evaluate(0.0125, 0.0).is_err());
+    assert!(table.delta_r_m(0.0125).is_err());
+    // Its Δr and its roll and height alone are `evaluate`'s numbers, to the bit (at every 0.01
+    // mm and either side of each jump).
+    let mut shifts: Vec<f64> = (-1000..=1000).map(|k| k as f64 * 1e-5).collect();
+    shifts.extend(
+        jumps
+            .iter()
+            .flat_map(|j| [j.y_from_m - 1e-9, j.y_to_m + 1e-9]),
+    );
+    for y in shifts {
+        let full = table.evaluate(y, 0.0).unwrap();
+        assert_eq!(table.delta_r_m(y).unwrap(), full.delta_r_m(), "{y}");
+        assert_eq!(
+            table.roll_and_height(y, 0.0).unwrap(),
+            (full.roll_rad, full.centre_height_m),
+            "{y}"
+        );
+    }
 
     // Each jump is located to 1 µm, and the table steps there instead of interpolating across:
     // 0.2 µm and 30 µm on either side of the tread jumps (0.23 and 5.0 mm) the table gives the

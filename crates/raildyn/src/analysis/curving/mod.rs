@@ -222,23 +222,14 @@ fn solve_direct(
     }
     let sign = case.radius_m.signum();
     let motion = Motion::steady(case.speed_m_s, 1.0 / case.radius_m);
-    let gamma = model
-        .equivalent_conicity()
-        .map_err(|source| CurvingError::Geometry {
-            wheelset: 1,
-            source,
-        })?;
-    if !(gamma.is_finite() && gamma > 0.0) {
-        return Err(InvalidInput::new(
-            "equivalent_conicity",
-            gamma,
-            "the geometry's conicity must be positive for a pure-rolling offset",
-        )
-        .into());
-    }
+    let gamma = centre_conicity(model)?;
     // Eq. (10): the pure-rolling offset y0 = r0·e0/(γe·Rc), outward.
     let y0 = -sign * p.rolling_radius_m * (0.5 * model.rail_centre_distance_m)
         / (gamma * case.radius_m.abs());
+    let offset = pure_rolling_offset(model, case, y0).map_err(|source| CurvingError::Geometry {
+        wheelset: 1,
+        source,
+    })?;
     // A table's centre may be nearly flat (S1002 on 60E1 at 1:20: γe = 0.009 there), its
     // offset far beyond the flange: start inside the table instead.
     let start = match model.geometry.range_m() {
@@ -273,7 +264,8 @@ fn solve_direct(
                 u: s.u,
                 evals: s.eval,
                 newton: s.stats,
-                y0,
+                y0: offset,
+                delta_r: pure_rolling_delta_r_m(model, case),
                 gamma,
                 aq,
                 case,
@@ -300,6 +292,99 @@ fn solve_direct(
             _ => no_convergence(model, stats.iterations, stats.residual(), &u),
         }),
     }
+}
+
+/// The geometry's conicity at the centre, eq. (10)'s γe: positive, or the error.
+fn centre_conicity(model: &BogieModel) -> Result<f64, CurvingError> {
+    let gamma = model
+        .equivalent_conicity()
+        .map_err(|source| CurvingError::Geometry {
+            wheelset: 1,
+            source,
+        })?;
+    if !(gamma.is_finite() && gamma > 0.0) {
+        return Err(InvalidInput::new(
+            "equivalent_conicity",
+            gamma,
+            "the geometry's conicity must be positive for a pure-rolling offset",
+        )
+        .into());
+    }
+    Ok(gamma)
+}
+
+/// The pure-rolling offset `y0` reported with a solution, m (`None`: there is none).
+///
+/// On the analytic geometries it is eq. (10)'s `y_lin = r0·e0/(γe·Rc)` (outward), the paper's
+/// definition. On a tabulated geometry (real profiles) the conicity at the centre is a local
+/// slope of `Δr(y)` far from its secant (S1002 on 60E1 at 1:20: 0.009, which puts `y_lin` at
+/// −372 mm on a 100 m curve), so `y0` there is the shift at which the wheelset rolls purely on
+/// its rigid contact: the outward root, nearest the centre, of `Δr(y) = 2·r0·e0/Rc` (eq. 10's
+/// own condition, `Δr = 2γe·y0` on a cone), at the jump where `Δr` jumps past it; `None` where
+/// `Δr` stays short of it out to the table's end (docs/model.md §5.4).
+fn pure_rolling_offset(
+    model: &BogieModel,
+    case: &CurveCase,
+    y_lin: f64,
+) -> Result<Option<f64>, ContactError> {
+    let Some(range) = model.geometry.range_m() else {
+        return Ok(Some(y_lin));
+    };
+    let needed = pure_rolling_delta_r_m(model, case);
+    // Outward (−y in a left-hand curve), where Δr·(−sign) grows.
+    let out = -case.radius_m.signum();
+    let excess =
+        |y: f64| -> Result<f64, ContactError> { Ok(out * (model.geometry.delta_r_m(y)? - needed)) };
+    // Steps of 0.5 mm out to the table's end, then the Illinois variant of false position
+    // inside the bracket (superlinear where Δr is smooth, closing on a jump as bisection does).
+    const STEP_M: f64 = 5e-4;
+    let steps = (range / STEP_M) as usize;
+    let (mut a, mut fa) = (0.0, excess(0.0)?);
+    let mut bracket = None;
+    for k in 1..=steps {
+        let y = out * k as f64 * STEP_M;
+        let f = excess(y)?;
+        if f >= 0.0 {
+            bracket = Some((y, f));
+            break;
+        }
+        (a, fa) = (y, f);
+    }
+    let Some((mut b, mut fb)) = bracket else {
+        return Ok(None);
+    };
+    if fa >= 0.0 {
+        return Ok(Some(a));
+    }
+    let mut side = 0;
+    for _ in 0..100 {
+        if (b - a).abs() <= 1e-9 || fb.abs() <= 1e-13 {
+            break;
+        }
+        let c = (a * fb - b * fa) / (fb - fa);
+        let fc = excess(c)?;
+        if fc >= 0.0 {
+            (b, fb) = (c, fc);
+            // The same end kept twice: halve its value (Illinois).
+            if side == -1 {
+                fa *= 0.5;
+            }
+            side = -1;
+        } else {
+            (a, fa) = (c, fc);
+            if side == 1 {
+                fb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Ok(Some(b))
+}
+
+/// The rolling-radius difference of pure rolling on the curve, `Δr = 2·r0·e0/Rc` (signed as
+/// `Δr = r_left − r_right`: negative in a left-hand curve), m.
+fn pure_rolling_delta_r_m(model: &BogieModel, case: &CurveCase) -> f64 {
+    -2.0 * model.bogie.rolling_radius_m * (0.5 * model.rail_centre_distance_m) / case.radius_m
 }
 
 /// Where the elastic contact has a table and the solve is cold, its equilibrium from the table
@@ -405,4 +490,74 @@ fn nearest_jump(jumps: &[f64], y: f64) -> Option<f64> {
         .copied()
         .filter(|j| (j - y).abs() <= AT_JUMP_M)
         .min_by(|a, b| (a - y).abs().total_cmp(&(b - y).abs()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn on_profiles(inclination: &str, radius_m: f64) -> (BogieModel, CurveCase) {
+        let sets = [
+            "contact.model=profiles".to_string(),
+            format!("track.rail_inclination_rad=\"{inclination}\""),
+            format!("track.curve_radius_m={radius_m}"),
+        ];
+        let config = crate::config::load(None, &sets).expect("config");
+        let model = crate::model::Model::new(config).expect("model");
+        (model.bogie().expect("bogie"), model.curve_case())
+    }
+
+    /// docs/model.md §5.7: on real profiles y0 is where the rigid contact's Δr is eq. (10)'s
+    /// 2·r0·e0/Rc. S1002/60E1 at 1:40, 1 000 m: eq. (10)'s linear offset (γe = 0.111 at the
+    /// centre) lies at −3.05 mm; the root of Δr between the jumps at 0.226 and 4.995 mm
+    /// (raildyn's own value, 2026-12-17: −1.381 mm) satisfies the condition to the bisection's
+    /// 1 nm.
+    #[test]
+    fn the_pure_rolling_offset_on_profiles_is_where_delta_r_is_the_curve_s() {
+        let (model, case) = on_profiles("1:40", 1000.0);
+        let needed = pure_rolling_delta_r_m(&model, &case);
+        // 2·0.45·0.75/1000 (the paper's r0 and e0), left minus right in a left-hand curve.
+        assert!((needed + 0.675e-3).abs() < 1e-12, "{needed}");
+        let y0 = pure_rolling_offset(&model, &case, -3.05e-3)
+            .expect("geometry")
+            .expect("an offset");
+        assert!(y0 < -1.3e-3 && y0 > -1.5e-3, "{y0}");
+        let dr = |y: f64| model.geometry.evaluate(y, 0.0).expect("inside").delta_r_m();
+        let slope = (dr(y0 + 1e-6) - dr(y0 - 1e-6)) / 2e-6;
+        assert!(
+            (dr(y0) - needed).abs() <= 2e-9 * slope.abs(),
+            "Δr {} at {y0}",
+            dr(y0)
+        );
+    }
+
+    /// docs/model.md §5.7: where Δr jumps past the curve's value, y0 is the jump (S1002/60E1
+    /// at 1:20 on 1 000 m: the jump at 6.040 mm, `ContactGeometry::jumps_m`); where Δr stays
+    /// short of it to the table's end (23.1 mm at 10 mm; 25 m asks 27.0 mm), there is none.
+    #[test]
+    fn the_pure_rolling_offset_sits_at_a_jump_or_is_none() {
+        let (model, case) = on_profiles("1:20", 1000.0);
+        let y0 = pure_rolling_offset(&model, &case, -0.37)
+            .expect("geometry")
+            .expect("an offset");
+        let jumps = model.geometry.jumps_m();
+        assert!(
+            jumps.iter().any(|j| (j - y0).abs() < 1e-6),
+            "{y0} not at a jump of {jumps:?}"
+        );
+        let (model, case) = on_profiles("1:20", 25.0);
+        assert_eq!(pure_rolling_offset(&model, &case, -1.0), Ok(None));
+    }
+
+    /// The analytic geometries keep eq. (10) as printed (the paper's definition).
+    #[test]
+    fn the_analytic_geometries_keep_eq_10() {
+        let config = crate::config::load(None, &[]).expect("config");
+        let model = crate::model::Model::new(config).expect("model");
+        let (bogie, case) = (model.bogie().expect("bogie"), model.curve_case());
+        assert_eq!(
+            pure_rolling_offset(&bogie, &case, -1.234e-3),
+            Ok(Some(-1.234e-3))
+        );
+    }
 }

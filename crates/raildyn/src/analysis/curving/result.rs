@@ -104,10 +104,11 @@ pub struct CurvingWheel {
 pub struct CurvingWheelset {
     /// `y_i`, lateral displacement from the local track centreline (+ to the left), m.
     pub lateral_m: f64,
-    /// `y_i − y0` with `y0` the signed pure-rolling offset, m.
-    pub lateral_rel_pure_rolling_m: f64,
+    /// `y_i − y0` with `y0` the signed pure-rolling offset, m (`None` where there is no
+    /// pure-rolling offset: [`CurvingResult::pure_rolling_offset_m`]).
+    pub lateral_rel_pure_rolling_m: Option<f64>,
     /// The same, positive outward (the paper's `y*_i`, its Figures 5–7), m.
-    pub lateral_rel_pure_rolling_outward_m: f64,
+    pub lateral_rel_pure_rolling_outward_m: Option<f64>,
     /// `α_i`, yaw relative to the local track tangent (0 = radial), rad.
     pub yaw_rad: f64,
     /// Angle of attack, positive when the wheelset points toward the outer rail, rad.
@@ -156,9 +157,15 @@ pub struct CurvingResult {
     pub iterations: usize,
     /// Final largest scaled residual.
     pub residual: f64,
-    /// Signed pure-rolling offset `y0` of eq. (10) (negative in a left-hand curve: outward), m.
-    pub pure_rolling_offset_m: f64,
-    /// Equivalent conicity of the geometry used for `y0`.
+    /// Signed pure-rolling offset `y0` (negative in a left-hand curve: outward), m: eq. (10)'s
+    /// `r0·e0/(γe·Rc)` on the analytic geometries; on real profiles the shift at which the
+    /// rigid contact's `Δr` is [`CurvingResult::pure_rolling_delta_r_m`] (docs/model.md §5.4),
+    /// `None` where the profiles' `Δr` stays short of it.
+    pub pure_rolling_offset_m: Option<f64>,
+    /// The rolling-radius difference of pure rolling on this curve, `Δr = 2·r0·e0/Rc` (left
+    /// minus right: negative in a left-hand curve), m.
+    pub pure_rolling_delta_r_m: f64,
+    /// Equivalent conicity of the geometry at the centre, `dΔr/dy / 2` at y = 0 (eq. 10's γe).
     pub equivalent_conicity: f64,
     /// Uncompensated lateral acceleration `a_q = V²/|Rc| − g·h/s`, outward, m/s².
     pub uncompensated_acceleration_m_s2: f64,
@@ -190,7 +197,8 @@ pub(super) struct Solved<'a> {
     pub u: [f64; N_UNKNOWNS],
     pub evals: [WheelsetEval; 2],
     pub newton: NewtonStats,
-    pub y0: f64,
+    pub y0: Option<f64>,
+    pub delta_r: f64,
     pub gamma: f64,
     pub aq: f64,
     pub case: &'a CurveCase,
@@ -327,6 +335,7 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
         evals,
         newton,
         y0,
+        delta_r,
         gamma,
         aq,
         case,
@@ -336,7 +345,7 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
     let wheelset = |i: usize, ev: &WheelsetEval| -> Result<CurvingWheelset, CurvingError> {
         let o = x.wheelsets[i];
         let (y, yaw) = (o[index::LATERAL], o[index::YAW]);
-        let rel = y - y0;
+        let rel = y0.map(|y0| y - y0);
         // The steepest contact of each wheel.
         let angles = ev.forces.wheels.map(|w| {
             w.iter()
@@ -348,7 +357,7 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
         Ok(CurvingWheelset {
             lateral_m: y,
             lateral_rel_pure_rolling_m: rel,
-            lateral_rel_pure_rolling_outward_m: -sign * rel,
+            lateral_rel_pure_rolling_outward_m: rel.map(|r| -sign * r),
             yaw_rad: yaw,
             angle_of_attack_rad: -sign * yaw,
             flange_contact: model.flange.touches(y, angles),
@@ -386,6 +395,7 @@ pub(super) fn assemble(model: &BogieModel, s: Solved) -> Result<CurvingResult, C
         iterations: newton.iterations,
         residual: newton.residual(),
         pure_rolling_offset_m: y0,
+        pure_rolling_delta_r_m: delta_r,
         equivalent_conicity: gamma,
         uncompensated_acceleration_m_s2: aq,
         cant_m: case.cant_m,
