@@ -20,7 +20,7 @@ pub use result::{
 
 use crate::contact::ContactError;
 use crate::invalid::InvalidInput;
-use crate::numerics::newton::{self, NewtonFailure, NewtonOptions};
+use crate::numerics::newton::{self, NewtonFailure, NewtonOptions, NewtonSystem};
 use crate::vehicle::{Motion, WheelsetError};
 use continuation::Path;
 use equations::{Equations, N_UNKNOWNS, Scales, Unknowns, index};
@@ -39,13 +39,24 @@ pub const TOLERANCE: f64 = 1e-11;
 /// and 2 000 m: 3e-5 and 1.8e-4), so iterating it closer buys nothing.
 const TABULATED_TOLERANCE: f64 = 1e-5;
 
+/// Chord steps are kept while a full step cuts the residual this much (Newton's own Jacobian).
+const CHORD_RATIO: f64 = 0.1;
+
+/// The same for a direct search seeded with the table's Jacobian and corrected by Broyden's
+/// updates: a rebuilt Jacobian costs twelve direct wheel evaluations, three residuals' worth,
+/// while the corrected one keeps contracting. On the 1 000-radius sweep on profiles (100–5 095
+/// m, 1:40, warm-started from the neighbour) 0.1 / 0.2 / 0.3 / 0.5 took 3.73 / 3.44 / 3.39 /
+/// 3.37 G instructions (raildyn's choice, 2026-12-17: 0.3, a step must still cut the residual
+/// threefold). Cold solves do not reach it (their chord steps cut tenfold).
+const SEEDED_CHORD_RATIO: f64 = 0.3;
+
 /// Newton's options for the equilibrium: [`TOLERANCE`], 100 iterations, steps halved down to
 /// 1e-6, chord steps while a full step cuts the residual tenfold.
 pub const NEWTON: NewtonOptions = NewtonOptions {
     tolerance: TOLERANCE,
     max_iterations: 100,
     min_step_fraction: 1e-6,
-    chord_ratio: Some(0.1),
+    chord_ratio: Some(CHORD_RATIO),
     broyden: false,
 };
 
@@ -255,6 +266,11 @@ fn solve_direct(
     // Chord steps on the table's Jacobian, corrected by Broyden's updates.
     let options = NewtonOptions {
         broyden: seed.is_some(),
+        chord_ratio: Some(if seed.is_some() {
+            SEEDED_CHORD_RATIO
+        } else {
+            CHORD_RATIO
+        }),
         ..NEWTON
     };
     match newton::solve_seeded(&equations, start, seed, &options) {
@@ -402,7 +418,7 @@ fn tabulated_start(
         .elastic
         .as_ref()
         .is_some_and(|e| e.is_tabulated());
-    if warm.is_some() || !tabulated {
+    if !tabulated {
         return (u0, None);
     }
     let coarse = Equations {
@@ -410,6 +426,16 @@ fn tabulated_start(
         tabulated: true,
         ..*equations
     };
+    if warm.is_some() {
+        // A warm start (a neighbouring case's solution) lies nearer the direct search's
+        // equilibrium than the table's does: it starts the direct search itself, on the table's
+        // Jacobian there.
+        let seed = coarse
+            .residual(&u0)
+            .and_then(|(_, eval)| coarse.jacobian(&u0, &eval))
+            .ok();
+        return (u0, seed);
+    }
     let options = NewtonOptions {
         tolerance: TABULATED_TOLERANCE,
         ..NEWTON
