@@ -26,6 +26,7 @@ use super::elastic_patches::longitudinal;
 pub use super::elastic_patches::{Patch, WheelPatches};
 pub use super::elastic_strips::{CUT_FROM, CUT_FULL, ElasticScratch, STRIP_M};
 use super::elastic_strips::{EDGE, Piece, WheelPose, WheelStrips};
+pub use super::elastic_table::MAX_SPLITS;
 use super::elastic_table::{Context, WheelTable};
 use super::profile_wheelset::ProfileWheelset;
 pub use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
@@ -64,6 +65,17 @@ pub struct ElasticProfileContact {
     strips: [WheelStrips; 2],
     /// Left, right: the tabulated contact (`contact::elastic_table`), where it is on.
     tables: Option<Box<[WheelTable; 2]>>,
+}
+
+/// How a wheel is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Route {
+    /// The direct strip search.
+    Direct,
+    /// The table where it has the pose (failing cells halved once), else the direct search.
+    Table,
+    /// The same with failing cells halved down to [`MAX_SPLITS`] times.
+    Split,
 }
 
 impl ElasticProfileContact {
@@ -167,7 +179,7 @@ impl ElasticProfileContact {
         out: &mut WheelPatches,
     ) -> Result<(), ContactError> {
         let roll = pose.roll_rad.sin_cos();
-        self.wheel_by(sigma, pose, widening_m, scratch, (true, roll), out)
+        self.wheel_by(sigma, pose, widening_m, scratch, (Route::Table, roll), out)
     }
 
     /// Both wheels' patches (left, right) into `out`, as
@@ -182,8 +194,8 @@ impl ElasticProfileContact {
     ) -> Result<(), ContactError> {
         let roll = pose.roll_rad.sin_cos();
         let [left, right] = out;
-        self.wheel_by(1.0, pose, widening_m, scratch, (true, roll), left)?;
-        self.wheel_by(-1.0, pose, widening_m, scratch, (true, roll), right)
+        self.wheel_by(1.0, pose, widening_m, scratch, (Route::Table, roll), left)?;
+        self.wheel_by(-1.0, pose, widening_m, scratch, (Route::Table, roll), right)
     }
 
     /// [`ElasticProfileContact::wheel`] by the direct strip search, whether or not the contact
@@ -196,7 +208,23 @@ impl ElasticProfileContact {
     ) -> Result<WheelPatches, ContactError> {
         let mut out = WheelPatches::NONE;
         let roll = pose.roll_rad.sin_cos();
-        self.wheel_by(sigma, pose, 0.0, scratch, (false, roll), &mut out)?;
+        self.wheel_by(sigma, pose, 0.0, scratch, (Route::Direct, roll), &mut out)?;
+        Ok(out)
+    }
+
+    /// [`ElasticProfileContact::wheel`] with the table's failing cells split down to
+    /// [`MAX_SPLITS`] halvings instead of one where the table has them (steady curving's first
+    /// stage): more poses from the table, with steps of its error between the parts that a
+    /// time integrator's balance does not take (docs/model.md §12.9).
+    pub fn wheel_split(
+        &self,
+        sigma: f64,
+        pose: &WheelsetPose,
+        scratch: &mut ElasticScratch,
+    ) -> Result<WheelPatches, ContactError> {
+        let mut out = WheelPatches::NONE;
+        let roll = pose.roll_rad.sin_cos();
+        self.wheel_by(sigma, pose, 0.0, scratch, (Route::Split, roll), &mut out)?;
         Ok(out)
     }
 
@@ -208,7 +236,7 @@ impl ElasticProfileContact {
         pose: &WheelsetPose,
         widening_m: f64,
         scratch: &mut ElasticScratch,
-        (table, (sin_roll, cos_roll)): (bool, (f64, f64)),
+        (route, (sin_roll, cos_roll)): (Route, (f64, f64)),
         out: &mut WheelPatches,
     ) -> Result<(), ContactError> {
         let outside = |reason| ContactError::OutsideDomain {
@@ -236,8 +264,9 @@ impl ElasticProfileContact {
         };
         let i = usize::from(sigma < 0.0);
         let strips = &self.strips[i];
+        let splits = if route == Route::Split { MAX_SPLITS } else { 1 };
         let tabulated = match self.tables.as_deref() {
-            Some(tables) if table => {
+            Some(tables) if route != Route::Direct => {
                 let cx = Context {
                     ws: &self.wheelset,
                     strips,
@@ -245,7 +274,7 @@ impl ElasticProfileContact {
                     reduction: self.reduction,
                 };
                 tables[i]
-                    .evaluate(&cx, &wheel_pose, pose.roll_rad, scratch)
+                    .evaluate(&cx, &wheel_pose, pose.roll_rad, splits, scratch)
                     .is_some()
             }
             _ => false,

@@ -117,12 +117,43 @@ pub(super) struct WheelTable {
     halves: Vec<OnceLock<Option<Split>>>,
 }
 
-/// A cell split at its middle: the node there and whether each half agrees with the direct
-/// search.
+/// Halvings of a cell at most where a caller asks for them ([`WheelTable::evaluate`]'s
+/// `splits`): down to a thirty-second of [`NODE_M`], 3.1 µm. Steady curving's first stage
+/// takes them; the time domain takes one, since the hand-overs between the parts are steps of
+/// the table's error that stall its balance (a curve entry onto 300 m stopped at 2.12 s with
+/// five). raildyn's choice; docs/model.md §12.9.
+pub const MAX_SPLITS: usize = 5;
+
+/// A cell (or a part of one) split at its middle: the node there, whether each half agrees
+/// with the direct search, and each half's own split (built on first need where the half fails
+/// its check or its interpolation at a pose, down to the halvings asked for).
 #[derive(Debug, Clone)]
 struct Split {
     mid: Node,
     agrees: [bool; 2],
+    halves: [OnceLock<Option<Box<Split>>>; 2],
+}
+
+/// A span of a layer between two nodes: from `u_O` = `u0`, `width` wide (m), the nodes at its
+/// ends, its layer, and how many halvings made it.
+#[derive(Clone, Copy)]
+struct Part<'a> {
+    u0: f64,
+    width: f64,
+    na: &'a Node,
+    nb: &'a Node,
+    k: usize,
+    depth: usize,
+}
+
+/// Where a pose lies in a part: `t` along it, the level and the roll; and how many halvings
+/// of a cell it may descend.
+#[derive(Clone, Copy)]
+struct Query {
+    t: f64,
+    level: f64,
+    roll: f64,
+    splits: usize,
 }
 
 impl Split {
@@ -215,27 +246,70 @@ impl WheelTable {
             .as_ref()
     }
 
-    /// Cell j of layer k (nodes `na`, `nb`) split at its middle: the node there (at its own
-    /// rigid roll's layer) and its halves' checks.
-    fn split(&self, cx: &Context<'_>, j: usize, k: usize, na: &Node, nb: &Node) -> Option<Split> {
-        let u0 = self.u_first + j as f64 * NODE_M;
-        let u = u0 + 0.5 * NODE_M;
-        let roll = Self::layer_roll(build::rigid_roll(cx.ws, self.sigma, u)?, k);
+    /// `part` split at its middle: the node there (at its own rigid roll's layer) and its
+    /// halves' checks.
+    fn split(&self, cx: &Context<'_>, part: &Part<'_>) -> Option<Split> {
+        let half = 0.5 * part.width;
+        let u = part.u0 + half;
+        let roll = Self::layer_roll(build::rigid_roll(cx.ws, self.sigma, u)?, part.k);
         let mid = build::build_node(cx, self.sigma, u, roll)?;
         let agrees = [
-            self.span_agrees(cx, u0, 0.5 * NODE_M, na, &mid),
-            self.span_agrees(cx, u, 0.5 * NODE_M, &mid, nb),
+            self.span_agrees(cx, part.u0, half, part.na, &mid),
+            self.span_agrees(cx, u, half, &mid, part.nb),
         ];
-        Some(Split { mid, agrees })
+        Some(Split {
+            mid,
+            agrees,
+            halves: [OnceLock::new(), OnceLock::new()],
+        })
+    }
+
+    /// The pieces at `q` in `part`, split by `split`, into `scratch`: on the half that holds
+    /// the pose where it agrees and its interpolation holds there, else on that half's own
+    /// split; `None` past the query's halvings or where a node cannot be built.
+    fn in_split(
+        &self,
+        cx: &Context<'_>,
+        split: &Split,
+        part: &Part<'_>,
+        q: Query,
+        scratch: &mut ElasticScratch,
+    ) -> Option<()> {
+        let (na, nb, t, half) = split.half(part.na, part.nb, q.t);
+        let width = 0.5 * part.width;
+        let sub = Part {
+            u0: part.u0 + half as f64 * width,
+            width,
+            na,
+            nb,
+            depth: part.depth + 1,
+            ..*part
+        };
+        let interpolated = split.agrees[half]
+            && Span::new(na, nb, width, q.roll)
+                .and_then(|span| span.pieces(t, q.level, cx.reduction, scratch))
+                .is_some();
+        if interpolated {
+            return Some(());
+        }
+        if sub.depth >= q.splits {
+            return None;
+        }
+        let next = split.halves[half]
+            .get_or_init(|| self.split(cx, &sub).map(Box::new))
+            .as_deref()?;
+        self.in_split(cx, next, &sub, Query { t, ..q }, scratch)
     }
 
     /// The pieces and cuts of the wheel at `pose` (roll `roll`) into `scratch`, as
-    /// `WheelStrips::evaluate` gives them; `None` where the pose leaves the table.
+    /// `WheelStrips::evaluate` gives them, failing cells split down to `splits` halvings (1 to
+    /// [`MAX_SPLITS`]); `None` where the pose leaves the table.
     pub(super) fn evaluate(
         &self,
         cx: &Context<'_>,
         pose: &WheelPose,
         roll: f64,
+        splits: usize,
         scratch: &mut ElasticScratch,
     ) -> Option<()> {
         let (u_o, v_o) = origin(cx.ws, pose);
@@ -259,29 +333,33 @@ impl WheelTable {
         let frac = kappa - near;
         let w = ((frac.abs() - 0.25) / 0.5).clamp(0.0, 0.5);
         let other = if frac > 0.0 { k + 1 } else { k.wrapping_sub(1) };
+        let q = Query {
+            t,
+            level,
+            roll,
+            splits: splits.clamp(1, MAX_SPLITS),
+        };
         if w == 0.0 || other >= ROLL_LAYERS {
-            return self.layer(cx, j, k, t, level, roll, scratch);
+            return self.layer(cx, j, k, q, scratch);
         }
-        self.layer(cx, j, other, t, level, roll, scratch)?;
+        self.layer(cx, j, other, q, scratch)?;
         std::mem::swap(&mut scratch.pieces, &mut scratch.pieces_b);
         std::mem::swap(&mut scratch.cuts, &mut scratch.cuts_b);
-        self.layer(cx, j, k, t, level, roll, scratch)?;
+        self.layer(cx, j, k, q, scratch)?;
         blend(scratch, w);
         Some(())
     }
 
-    /// The pieces of layer k's cell j at `t`, level `level`, roll `roll` into `scratch`.
-    #[allow(clippy::too_many_arguments)]
+    /// The pieces of layer k's cell j at `q` into `scratch`.
     fn layer(
         &self,
         cx: &Context<'_>,
         j: usize,
         k: usize,
-        t: f64,
-        level: f64,
-        roll: f64,
+        q: Query,
         scratch: &mut ElasticScratch,
     ) -> Option<()> {
+        let Query { t, level, roll, .. } = q;
         let (na, nb) = (self.node(cx, j, k)?, self.node(cx, j + 1, k)?);
         let i = j * ROLL_LAYERS + k;
         let u0 = self.u_first + j as f64 * NODE_M;
@@ -295,14 +373,18 @@ impl WheelTable {
         }
         // Where the cell fails its check, or its interpolation at this pose (a wet basin on one
         // node only, a depth beyond one node's samples), its halves.
+        let part = Part {
+            u0,
+            width: NODE_M,
+            na,
+            nb,
+            k,
+            depth: 0,
+        };
         let split = self.halves[i]
-            .get_or_init(|| self.split(cx, j, k, na, nb))
+            .get_or_init(|| self.split(cx, &part))
             .as_ref()?;
-        let (a, b, th, half) = split.half(na, nb, t);
-        if !split.agrees[half] {
-            return None;
-        }
-        Span::new(a, b, 0.5 * NODE_M, roll)?.pieces(th, level, cx.reduction, scratch)
+        self.in_split(cx, split, &part, q, scratch)
     }
 }
 
@@ -387,7 +469,15 @@ mod tests {
             if table.span_agrees(&cx, u0, NODE_M, na, nb) {
                 continue;
             }
-            let Some(split) = table.split(&cx, j, k, na, nb) else {
+            let part = Part {
+                u0,
+                width: NODE_M,
+                na,
+                nb,
+                k,
+                depth: 0,
+            };
+            let Some(split) = table.split(&cx, &part) else {
                 continue;
             };
             for (half, t) in [(0, 0.3), (1, 0.7)] {
@@ -408,7 +498,7 @@ mod tests {
                     };
                     let sum = |st: &ElasticScratch| st.pieces.iter().map(|p| p.int.load).sum();
                     assert!(
-                        table.evaluate(&cx, &pose, roll, &mut st).is_some(),
+                        table.evaluate(&cx, &pose, roll, 1, &mut st).is_some(),
                         "cell {j}, half {half}, depth {d}: handed to the direct search"
                     );
                     let lt: f64 = sum(&st);
@@ -425,5 +515,70 @@ mod tests {
         // raildyn's own count (2026-12-17, docs/model.md §12.9): three halves hold on this
         // wheel, nine poses; at least two of them must stay covered.
         assert!(checked >= 6, "{checked} poses in halves that hold");
+    }
+
+    /// Deeper splits (docs/model.md §12.9): at the flange root of S1002/60E1 at 1:40 some poses
+    /// that one halving hands to the direct search are interpolated on the parts of up to
+    /// [`MAX_SPLITS`] halvings, and agree with the direct search within the check's tolerance
+    /// ([`CELL_LOAD_TOLERANCE`] and 20 N, raildyn's choice) at depths the check does not sample.
+    #[test]
+    fn deeper_splits_take_poses_one_halving_defers_and_agree() {
+        let c = s1002_on_60e1_1_40();
+        let ws = c.wheelset();
+        let stiffness = steel();
+        let sigma = 1.0;
+        let strips = WheelStrips::new(ws, sigma);
+        let cx = Context {
+            ws,
+            strips: &strips,
+            stiffness: &stiffness,
+            reduction: 1.0,
+        };
+        let table = WheelTable::new(ws, sigma);
+        let centre = (NODE_RANGE_M / NODE_M).round() as usize;
+        let (mut deferred, mut taken) = (0, 0);
+        // The flange root: 6.2–7.0 mm of u_O from the centred position, the rigid roll's layer.
+        for j in centre + 62..centre + 70 {
+            for i in 1..20 {
+                let t = i as f64 / 20.0;
+                let u = table.u_first + (j as f64 + t) * NODE_M;
+                let (Some(ra), Some(rb)) = (table.rigid_roll(&cx, j), table.rigid_roll(&cx, j + 1))
+                else {
+                    continue;
+                };
+                let roll = ra * (1.0 - t) + rb * t;
+                let at_level = pose_at(ws, sigma, u, roll, 1.0);
+                let mut st = ElasticScratch::default();
+                // Sunk to 50 µm below the profiles' first touch.
+                let mut touch = at_level;
+                let gap = (0..strips.len())
+                    .map(|k| strips.point(ws, &at_level, k).h)
+                    .filter(|h| h.is_finite())
+                    .fold(f64::NEG_INFINITY, f64::max);
+                touch.height = at_level.height - (-gap + 5e-5);
+                if table.evaluate(&cx, &touch, roll, 1, &mut st).is_some() {
+                    continue;
+                }
+                deferred += 1;
+                if table
+                    .evaluate(&cx, &touch, roll, MAX_SPLITS, &mut st)
+                    .is_none()
+                {
+                    continue;
+                }
+                let sum = |st: &ElasticScratch| st.pieces.iter().map(|p| p.int.load).sum::<f64>();
+                let lt = sum(&st);
+                strips.evaluate(ws, &stiffness, &touch, &mut st).unwrap();
+                let ld = sum(&st);
+                assert!(
+                    (lt - ld).abs() <= CELL_LOAD_TOLERANCE * ld + 20.0,
+                    "cell {j}, t {t}: {lt} N against {ld} N"
+                );
+                taken += 1;
+            }
+        }
+        println!("{taken} of {deferred} deferred poses taken by the deeper splits");
+        // raildyn's own count (2026-12-17): 52 of 57; most of them must stay covered.
+        assert!(taken >= 40, "{taken} of {deferred}");
     }
 }

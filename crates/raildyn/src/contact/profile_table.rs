@@ -61,6 +61,20 @@ impl Segment {
         }
     }
 
+    /// Columns 0 and 1 (roll, height) of [`Segment::values`], the same numbers.
+    fn roll_and_height(&self, y: f64) -> (f64, f64) {
+        match &self.columns {
+            Columns::Splines(c) => {
+                let y = y.clamp(self.lo, self.hi);
+                match c.first().and_then(|s| s.interval(y)) {
+                    Some(i) => (c[0].value_in(i, y), c[1].value_in(i, y)),
+                    None => (f64::NAN, f64::NAN),
+                }
+            }
+            Columns::Row(row) => (row[0], row[1]),
+        }
+    }
+
     /// Columns `which` of [`Segment::values`], the same numbers.
     fn some<const K: usize>(&self, y: f64, which: [usize; K]) -> [f64; K] {
         match &self.columns {
@@ -439,7 +453,7 @@ impl ContactGeometry for ContactTable {
         let seg = self.segment_at(y, yaw)?;
         // Neither depends on the yaw (the table treats it to first order: it moves the contact
         // points longitudinally alone).
-        let [roll, height] = seg.some(y, [0, 1]);
+        let (roll, height) = seg.roll_and_height(y);
         Ok((roll, height - self.z_centre))
     }
 

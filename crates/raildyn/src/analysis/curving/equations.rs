@@ -274,7 +274,7 @@ impl Equations<'_> {
                 let mut gaps = self.gaps.borrow_mut();
                 let mut wheel = |sigma| {
                     if self.tabulated {
-                        elastic.wheel(sigma, &pose, &mut gaps)
+                        elastic.wheel_split(sigma, &pose, &mut gaps)
                     } else {
                         elastic.wheel_direct(sigma, &pose, &mut gaps)
                     }
