@@ -117,8 +117,8 @@ pub(super) struct WheelTable {
     halves: Vec<OnceLock<Option<Split>>>,
 }
 
-/// Halvings of a cell at most where a caller asks for them ([`WheelTable::evaluate`]'s
-/// `splits`): down to a thirty-second of [`NODE_M`], 3.1 µm. Steady curving's first stage
+/// Halvings of a cell at most where a caller asks for them (the table evaluation's `splits`):
+/// down to a thirty-second of the nodes' 0.1 mm, 3.1 µm. Steady curving's first stage
 /// takes them; the time domain takes one, since the hand-overs between the parts are steps of
 /// the table's error that stall its balance (a curve entry onto 300 m stopped at 2.12 s with
 /// five). raildyn's choice; docs/model.md §12.9.
