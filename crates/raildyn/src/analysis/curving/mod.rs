@@ -337,7 +337,7 @@ fn centre_conicity(model: &BogieModel) -> Result<f64, CurvingError> {
 /// −372 mm on a 100 m curve), so `y0` there is the shift at which the wheelset rolls purely on
 /// its rigid contact: the outward root, nearest the centre, of `Δr(y) = 2·r0·e0/Rc` (eq. 10's
 /// own condition, `Δr = 2γe·y0` on a cone), at the jump where `Δr` jumps past it; `None` where
-/// `Δr` stays short of it out to the table's end (docs/model.md §5.4).
+/// `Δr` stays short of it out to the table's end (docs/model.md §5.7).
 fn pure_rolling_offset(
     model: &BogieModel,
     case: &CurveCase,

@@ -159,7 +159,7 @@ pub struct CurvingResult {
     pub residual: f64,
     /// Signed pure-rolling offset `y0` (negative in a left-hand curve: outward), m: eq. (10)'s
     /// `r0·e0/(γe·Rc)` on the analytic geometries; on real profiles the shift at which the
-    /// rigid contact's `Δr` is [`CurvingResult::pure_rolling_delta_r_m`] (docs/model.md §5.4),
+    /// rigid contact's `Δr` is [`CurvingResult::pure_rolling_delta_r_m`] (docs/model.md §5.7),
     /// `None` where the profiles' `Δr` stays short of it.
     pub pure_rolling_offset_m: Option<f64>,
     /// The rolling-radius difference of pure rolling on this curve, `Δr = 2·r0·e0/Rc` (left
