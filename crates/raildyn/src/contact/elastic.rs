@@ -206,10 +206,7 @@ impl ElasticProfileContact {
         pose: &WheelsetPose,
         scratch: &mut ElasticScratch,
     ) -> Result<WheelPatches, ContactError> {
-        let mut out = WheelPatches::NONE;
-        let roll = pose.roll_rad.sin_cos();
-        self.wheel_by(sigma, pose, 0.0, scratch, (Route::Direct, roll), &mut out)?;
-        Ok(out)
+        self.wheel_routed(sigma, pose, scratch, Route::Direct)
     }
 
     /// [`ElasticProfileContact::wheel`] with the table's failing cells split down to
@@ -222,14 +219,26 @@ impl ElasticProfileContact {
         pose: &WheelsetPose,
         scratch: &mut ElasticScratch,
     ) -> Result<WheelPatches, ContactError> {
+        self.wheel_routed(sigma, pose, scratch, Route::Split)
+    }
+
+    /// Wheel `sigma`'s patches at `pose` on the nominal gauge, by `route`, returned.
+    fn wheel_routed(
+        &self,
+        sigma: f64,
+        pose: &WheelsetPose,
+        scratch: &mut ElasticScratch,
+        route: Route,
+    ) -> Result<WheelPatches, ContactError> {
         let mut out = WheelPatches::NONE;
         let roll = pose.roll_rad.sin_cos();
-        self.wheel_by(sigma, pose, 0.0, scratch, (Route::Split, roll), &mut out)?;
+        self.wheel_by(sigma, pose, 0.0, scratch, (route, roll), &mut out)?;
         Ok(out)
     }
 
-    /// Wheel `sigma`'s patches at `pose` into `out`: from the table where `table` and it has
-    /// the pose; `(sin ψ, cos ψ)` of the pose's roll.
+    /// Wheel `sigma`'s patches at `pose` into `out` by `route` (the table where the route
+    /// takes it and it has the pose, else the direct search); `(sin ψ, cos ψ)` of the pose's
+    /// roll.
     fn wheel_by(
         &self,
         sigma: f64,

@@ -47,7 +47,8 @@ const CHORD_RATIO: f64 = 0.1;
 /// while the corrected one keeps contracting. On the 1 000-radius sweep on profiles (100–5 095
 /// m, 1:40, warm-started from the neighbour) 0.1 / 0.2 / 0.3 / 0.5 took 3.73 / 3.44 / 3.39 /
 /// 3.37 G instructions (raildyn's choice, 2026-12-17: 0.3, a step must still cut the residual
-/// threefold). Cold solves do not reach it (their chord steps cut tenfold).
+/// threefold). Cold solves on the table are seeded too, but their steps cut the residual more
+/// than tenfold: at 2 000 / 300 / 250 / 150 m they counted the same within 0.1 % for 0.1–0.5.
 const SEEDED_CHORD_RATIO: f64 = 0.3;
 
 /// Newton's options for the equilibrium: [`TOLERANCE`], 100 iterations, steps halved down to
@@ -353,6 +354,11 @@ fn pure_rolling_offset(
         |y: f64| -> Result<f64, ContactError> { Ok(out * (model.geometry.delta_r_m(y)? - needed)) };
     // Steps of 0.5 mm out to the table's end, then the Illinois variant of false position
     // inside the bracket (superlinear where Δr is smooth, closing on a jump as bisection does).
+    // The step only has to bracket the first crossing: Δr of the shipped profile pairs grows
+    // monotonically outward (raildyn's choice; a Δr that fell back within 0.5 mm could hide a
+    // crossing). Written here rather than shared: the project's other Illinois iterations
+    // (Hertz's axis ratio, the contact jumps, the approach under load) carry their own payloads
+    // and stopping rules.
     const STEP_M: f64 = 5e-4;
     let steps = (range / STEP_M) as usize;
     let (mut a, mut fa) = (0.0, excess(0.0)?);
