@@ -59,7 +59,9 @@ fn assert_settles_on(radius: f64, widening: f64, table: bool) {
     let steady_model = Model::new(c).unwrap();
     if widening != 0.0 {
         // The irregularity is the track built wider: the time domain on that geometry (no
-        // irregularity) ends in the same state to the integrator's tolerance.
+        // irregularity) ends in the same state, to the strip grid's accuracy rather than the
+        // integrator's tolerance: each track's strip points are chosen for its own rail
+        // placement (`contact::strip_grid`; raildyn's own figure, 2026-12-17: 2.3e-8 m apart).
         let built = TrackInput {
             layout: Some(&layout),
             alignment: None,
@@ -68,7 +70,7 @@ fn assert_settles_on(radius: f64, widening: f64, table: bool) {
             simulate_on_track(&steady_model, StabilityModel::Bogie, &run, built, &|_| {}).unwrap();
         let (a, b) = (h.states.last().unwrap(), w.states.last().unwrap());
         for i in 0..6 {
-            assert!((a[i] - b[i]).abs() < 1e-9, "{i}: {} against {}", a[i], b[i]);
+            assert!((a[i] - b[i]).abs() < 1e-7, "{i}: {} against {}", a[i], b[i]);
         }
     }
     let mut case = steady_model.curve_case();

@@ -311,11 +311,12 @@ fn the_hunting_section_draws_a_history_that_leaves_the_contact_geometry() {
     let last = history.series[0].points.last().unwrap().0;
     assert!(last < t && last > 0.9 * t, "{last} against {t}");
     // The runs are in elastic contact: the elastic linearisation's Vc is given and drawn beside
-    // the geometry's (raildyn stability: 74.220 against 70.198 m/s, 2026-12-17).
+    // the geometry's (raildyn stability: 74.234 against 70.198 m/s on the strip grid of
+    // 2026-12-17, docs/model.md §12.2; 74.220 on the uniform 0.2 mm grid, 74.233 on 0.05 mm).
     let elastic = section
         .elastic_linear_critical_speed_m_s
         .expect("the elastic linearisation's Vc");
-    assert!((elastic - 74.220).abs() < 0.01, "{elastic}");
+    assert!((elastic - 74.234).abs() < 0.01, "{elastic}");
     assert!((section.linear_critical_speed_m_s - 70.198).abs() < 0.01);
     let diagram = figures
         .iter()

@@ -64,11 +64,12 @@ fn envelope_and_eigenvalue(
 
 #[test]
 fn the_time_domain_follows_the_elastic_linear_model() {
-    // Measured (2026-12-17, outputs from the continuous extension): the bogie at 50 m/s, linear
-    // law −2.0348 against −2.0306 1/s at 5.020 Hz both; FASTSIM −2.3208 against −2.3237 at
-    // 4.991 Hz; the vehicle at 62 m/s (above its elastic Vc 60.9 m/s), linear law, +0.2009
-    // against +0.1978 1/s (its two bogies' hunting modes at +0.1978 and +0.1856 are both in the
-    // envelope) at 5.973 / 5.972 Hz.
+    // Measured (2026-12-17, outputs from the continuous extension, on the strip grid of
+    // docs/model.md §12.2): the bogie at 50 m/s, linear law −2.0395 against −2.0352 1/s at
+    // 5.019 Hz both; FASTSIM −2.3247 against −2.3286 at 4.991 Hz; the vehicle at 62 m/s (above
+    // its elastic Vc 61.1 m/s), linear law, +0.1902 against +0.1928 1/s (its two bogies'
+    // hunting modes are both in the envelope) at 5.972 / 5.971 Hz. Steps of 0.6 and 1 mm on
+    // the tread put the vehicle's 4.7 % and 11 % apart (docs/model.md §12.2).
     for (law, which, speed, duration) in [
         (CreepLawName::Linear, StabilityModel::Bogie, 50.0, 4.0),
         (CreepLawName::Fastsim, StabilityModel::Bogie, 50.0, 4.0),
@@ -85,8 +86,9 @@ fn polach_linearises_where_its_stiffness_does_not_depend_on_the_creepage_directi
     // Polach's gradient ε takes the stiffness c = √((f11·ξ/s)² + (f22·η/s)²), which depends on
     // the direction of (ξ, η) and has no derivative at zero creepage where f11 ≠ f22: the
     // central differences see f11 along ξ and f22 along η, the hunting motion a mix of them
-    // (docs/model.md §13.6). With f11 = f22 given, the bogie at 70 m/s: measured −1.1027 against
-    // −1.1022 1/s at 6.192 Hz both (2026-12-17); with f22 = 7e6 instead, −0.824 against −0.547.
+    // (docs/model.md §13.6). With f11 = f22 given, the bogie at 70 m/s: measured −1.1045 against
+    // −1.1035 1/s at 6.191 Hz both (2026-12-17, on the strip grid of docs/model.md §12.2); with
+    // f22 = 7e6 instead, −0.824 against −0.547 (on the uniform grid before it).
     let mut c = config(CreepLawName::Polach);
     c.creep.coefficients = raildyn::config::CoefficientsFrom::Given;
     c.creep.f11_n = Some(8e6);

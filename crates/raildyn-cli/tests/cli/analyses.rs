@@ -608,7 +608,8 @@ fn a_run_that_stops_writes_its_samples_before_the_stop_and_fails() {
 #[test]
 fn critical_speed_says_which_linearisation_its_linear_vc_is() {
     // With contact.linearisation = "elastic" the linear Vc beside the runs is the elastic
-    // contact's (S1002/60E1 1:40, Polach: 61.110 m/s, raildyn stability, docs/model.md §13.6).
+    // contact's (S1002/60E1 1:40, Polach: 61.133 m/s, raildyn stability on the strip grid of
+    // 2026-12-17, docs/model.md §12.2 and §13.6).
     let args = [
         "critical-speed",
         "--set",
@@ -634,7 +635,7 @@ fn critical_speed_says_which_linearisation_its_linear_vc_is() {
     assert!(o.status.success(), "{}", stderr(&o));
     let first = stdout(&o).lines().next().unwrap_or_default().to_string();
     assert!(
-        first.contains("61.110 m/s (elastic linearisation"),
+        first.contains("61.133 m/s (elastic linearisation"),
         "{first}"
     );
     let o = raildyn(&[&args[..], &["--format", "json"]].concat());

@@ -517,9 +517,11 @@ mod tests {
                     main.wheel_position_m,
                     w.wheel_position_m
                 );
-                // The peak over the integration points, at most the depth of the minimum.
+                // The peak over the integration points, at most the depth of the minimum and
+                // the cubic's error between strip points (`strip_grid::GRID_TOLERANCE_M`).
                 assert!(
-                    main.interpenetration_m <= 1e-8 + 1e-11 && main.interpenetration_m > 5e-9,
+                    main.interpenetration_m <= 1e-8 + crate::contact::strip_grid::GRID_TOLERANCE_M
+                        && main.interpenetration_m > 5e-9,
                     "{}",
                     main.interpenetration_m
                 );

@@ -1,8 +1,9 @@
 //! One interval between two strip points of the elastic contact (`contact::elastic_strips`): the
 //! cubic Hermite interpolant of the interpenetration h through the points' values and slopes,
-//! its zeros and critical points, and its integrals by 3-point Gauss–Legendre.
+//! its zeros and critical points, and its integrals by 3-point Gauss–Legendre; the integrals of a
+//! piece of wheel, and the piece.
 
-use super::elastic_strips::{Integrals, STRIP_M, StripPoint};
+use super::elastic_strips::StripPoint;
 
 /// 3-point Gauss–Legendre on [0, 1]: nodes and weights.
 const GAUSS: [(f64, f64); 3] = [
@@ -15,7 +16,9 @@ const GAUSS: [(f64, f64); 3] = [
 pub(super) struct Interval<'a> {
     pub(super) p0: &'a StripPoint,
     pub(super) p1: &'a StripPoint,
-    /// Slopes times the spacing.
+    /// The length, m.
+    pub(super) w: f64,
+    /// Slopes times the length.
     pub(super) m0: f64,
     pub(super) m1: f64,
     /// The interval's strip stiffness, N/m², and relative curvatures A, B, 1/m (set where it
@@ -26,12 +29,13 @@ pub(super) struct Interval<'a> {
 }
 
 impl<'a> Interval<'a> {
-    pub(super) fn new(p0: &'a StripPoint, p1: &'a StripPoint) -> Self {
+    pub(super) fn new(p0: &'a StripPoint, p1: &'a StripPoint, w: f64) -> Self {
         Self {
             p0,
             p1,
-            m0: p0.dh * STRIP_M,
-            m1: p1.dh * STRIP_M,
+            w,
+            m0: p0.dh * w,
+            m1: p1.dh * w,
             c: 0.0,
             a: 0.0,
             b: 0.0,
@@ -172,12 +176,69 @@ impl<'a> Interval<'a> {
                 (i0 + h, i1 + h * t)
             })
         };
-        let f = self.c * STRIP_M;
+        let f = self.c * self.w;
         out.load += f * i0;
-        out.moment += f * (s0 * i0 + STRIP_M * i1);
+        out.moment += f * (s0 * i0 + self.w * i1);
         out.sin += f * (p0.sin * i0 + (p1.sin - p0.sin) * i1);
         out.cos += f * (p0.cos * i0 + (p1.cos - p0.cos) * i1);
         out.a += f * self.a * i0;
         out.b += f * self.b * i0;
+    }
+}
+
+/// The integrals over a piece of wheel.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(super) struct Integrals {
+    /// `∫c·h dS`, N.
+    pub load: f64,
+    /// `∫c·h·S dS`, N·m.
+    pub moment: f64,
+    /// `∫c·h·sin δ dS`, `∫c·h·cos δ dS`, N.
+    pub sin: f64,
+    pub cos: f64,
+    /// `∫c·h·A dS`, `∫c·h·B dS` (B as the strip stiffness takes it), N/m.
+    pub a: f64,
+    pub b: f64,
+}
+
+impl Integrals {
+    fn add(&mut self, o: &Integrals) {
+        self.load += o.load;
+        self.moment += o.moment;
+        self.sin += o.sin;
+        self.cos += o.cos;
+        self.a += o.a;
+        self.b += o.b;
+    }
+}
+
+/// A piece of the interpenetration: its integrals, its deepest interpenetration, its extent.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Piece {
+    pub int: Integrals,
+    pub peak: f64,
+    pub from: f64,
+    pub to: f64,
+}
+
+impl Piece {
+    pub(super) fn empty(at: f64) -> Self {
+        Self {
+            int: Integrals::default(),
+            peak: 0.0,
+            from: at,
+            to: at,
+        }
+    }
+
+    pub(super) fn merged(&self, o: &Piece) -> Piece {
+        let mut int = self.int;
+        int.add(&o.int);
+        Piece {
+            int,
+            peak: self.peak.max(o.peak),
+            from: self.from.min(o.from),
+            to: self.to.max(o.to),
+        }
     }
 }

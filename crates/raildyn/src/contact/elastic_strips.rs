@@ -2,32 +2,36 @@
 //! wheel with its rail on strips fixed along the wheel, and its integrals over the pieces that
 //! are contact patches.
 //!
-//! The wheel is cut into strips [`STRIP_M`] apart, at fixed points of its profile coordinate S.
-//! At each point the vertical interpenetration `h = −(g + z)·ρ` (g the gap of `profile_gap`, ρ the
+//! The wheel is cut into strips at fixed points of its profile coordinate S: [`STRIP_M`] apart
+//! where the profiles are curved, twice as far apart where they are smooth
+//! (`strip_grid`). At each point the vertical interpenetration `h = −(g + z)·ρ` (g the gap of `profile_gap`, ρ the
 //! penetration reduction), its slope along S and the direction of the rail's normal are
 //! evaluated once; between two points h is the cubic Hermite interpolant of those values and
 //! slopes (exact for a cubic gap), its zeros, peaks and valleys found on that cubic, and the
 //! integrals `∫c·h dS`, `∫c·h·S dS`, `∫c·h·(sin δ, cos δ) dS` over its wet part taken by 3-point
-//! Gauss–Legendre (the normal's components linear between the points). The strip stiffness c of
-//! an interval is Hertz's for the mean curvatures of wheel and rail over it — exactly the change
-//! of `sin θ` (θ the profile's slope angle) across it over its length: the profiles' arcs meet
-//! with a step in curvature, and a mean over the moving interval keeps c continuous in the pose
-//! where a point value would jump as a junction of the rail passes a point.
-//! Everything is continuous in the pose: a zero crossing a point, a peak growing out of a flat
-//! stretch, a valley moving between intervals change the integrals smoothly.
+//! Gauss–Legendre (the normal's components linear between the points). Where a step of the
+//! rail's curvature (a junction of its arcs, which moves with the pose) lies between two points,
+//! the interval is split there by a point evaluated at that S, so that each part's cubic follows
+//! a gap of one curvature. The strip stiffness c of an interval (or part) is Hertz's for the mean
+//! curvatures of wheel and rail over it — exactly the change of `sin θ` (θ the profile's slope
+//! angle) across it over its length: a point value would jump as a junction of the rail passes a
+//! point. Everything is continuous in the pose: a zero crossing a point, a peak growing out of a
+//! flat stretch, a valley moving between intervals, a junction moving through an interval (its
+//! part shrinks to nothing at either end) change the integrals smoothly.
 //!
 //! Blocks of [`BLOCK`] points whose interpenetration is negative everywhere (a lower bound of the
 //! gap from the block's extent and the highest rail under it) are skipped unevaluated.
 
 use super::elastic_interval::Interval;
+pub(super) use super::elastic_interval::{Integrals, Piece};
 use super::profile_wheelset::ProfileWheelset;
 use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
 
-/// Spacing of the strips, m: 0.2 mm. The Hermite cubic represents a gap of constant curvature
-/// exactly, so the spacing matters only where the profiles' curvatures change: 0.4 mm moves
-/// curving results on S1002/60E1 at 1:40 (150 m – 10 km, Polach) by at most 1.1 µm in y, 0.25 %
-/// in yaw, 4e-4 in Y/Q, but next to the steep flank at 1:20 its cubics overshoot where 0.2 mm's
-/// do not (three of 2,943 radii of a sweep failed with 0.4 mm, none with 0.2 mm).
+/// The finest spacing of the strips, m: 0.2 mm, where the profiles are curved (`strip_grid`
+/// takes longer steps, multiples of it, where they are not). A uniform 0.4 mm moved curving
+/// results on S1002/60E1 at 1:40 (150 m – 10 km, Polach) by at most 1.1 µm in y, 0.25 % in yaw,
+/// 4e-4 in Y/Q, but next to the steep flank at 1:20 its cubics overshot where 0.2 mm's do not
+/// (three of 2,943 radii of a sweep failed with 0.4 mm, none with 0.2 mm): the flank keeps 0.2 mm.
 pub const STRIP_M: f64 = 2e-4;
 
 /// Points per block of the dry test.
@@ -59,13 +63,13 @@ pub(super) fn cut_weight(hv: f64, shallower: f64) -> f64 {
 /// One wheel's fixed points, their blocks and the rail's bins.
 #[derive(Debug, Clone)]
 pub(super) struct WheelStrips {
-    /// S of point 0, m.
-    s0: f64,
+    /// S of each point, m (`strip_grid`).
+    s: Vec<f64>,
     /// Per point: `e_w + S`, `z_w − r0`, `dz_w/dS`.
     points: Vec<[f64; 3]>,
     /// Per interval (point k to k + 1): the wheel's mean curvature, the mean rolling relative
-    /// curvature `A = cos δ_w/(2r)`.
-    intervals: Vec<[f64; 2]>,
+    /// curvature `A = cos δ_w/(2r)`, the length, m.
+    intervals: Vec<[f64; 3]>,
     /// Per block: lateral min, max, `z_w − r0` min, max.
     blocks: Vec<[f64; 4]>,
     /// The rail's local u of bin 0, and the highest rail height in each bin (with a margin
@@ -82,22 +86,37 @@ impl WheelStrips {
         let (a, b) = side.wheel.range();
         let first = (a / STRIP_M).ceil() as i64;
         let last = (b / STRIP_M).floor() as i64;
-        let s0 = first as f64 * STRIP_M;
-        // (e_w + S, z_w − r0, dz_w/dS, sin θ_w, A).
-        let full: Vec<[f64; 5]> = (first..=last)
-            .map_while(|k| {
+        let rail_junctions = side.rail.curvature_steps();
+        let grid = super::strip_grid::points(
+            &side.wheel,
+            &side.rail,
+            ws.e_w - side.y_rail,
+            &rail_junctions,
+            (first, last),
+        );
+        // (S, e_w + S, z_w − r0, dz_w/dS, sin θ_w, A).
+        let full: Vec<[f64; 6]> = grid
+            .iter()
+            .map_while(|&k| {
                 let s = k as f64 * STRIP_M;
                 side.wheel.eval(s).map(|(zw, dzw, _)| {
                     let cos = 1.0 / (1.0 + dzw * dzw).sqrt();
                     let a_rel = 0.5 * cos / (side.r0 - zw);
-                    [ws.e_w + s, zw - side.r0, dzw, dzw * cos, a_rel]
+                    [s, ws.e_w + s, zw - side.r0, dzw, dzw * cos, a_rel]
                 })
             })
             .collect();
-        let points: Vec<[f64; 3]> = full.iter().map(|p| [p[0], p[1], p[2]]).collect();
+        let points: Vec<[f64; 3]> = full.iter().map(|p| [p[1], p[2], p[3]]).collect();
         let intervals = full
             .windows(2)
-            .map(|w| [(w[1][3] - w[0][3]) / STRIP_M, 0.5 * (w[0][4] + w[1][4])])
+            .map(|w| {
+                let width = w[1][0] - w[0][0];
+                [
+                    (w[1][4] - w[0][4]) / width,
+                    0.5 * (w[0][5] + w[1][5]),
+                    width,
+                ]
+            })
             .collect();
         let blocks = points
             .chunks(BLOCK)
@@ -135,13 +154,13 @@ impl WheelStrips {
             })
             .collect();
         Self {
-            s0,
+            s: full.iter().map(|p| p[0]).collect(),
             points,
             intervals,
             blocks,
             rail_u0: u_lo,
             rail_max,
-            rail_junctions: side.rail.curvature_steps(),
+            rail_junctions,
         }
     }
 
@@ -152,7 +171,20 @@ impl WheelStrips {
 
     /// S of point k, m.
     pub(super) fn s(&self, k: usize) -> f64 {
-        self.s0 + k as f64 * STRIP_M
+        self.s[k]
+    }
+
+    /// The length of interval k (points k, k + 1), m.
+    pub(super) fn width(&self, k: usize) -> f64 {
+        self.intervals[k][2]
+    }
+
+    /// The interval holding S (the first or the last where S lies beyond the points).
+    pub(super) fn interval_at(&self, s: f64) -> usize {
+        self.s
+            .partition_point(|&x| x <= s)
+            .saturating_sub(1)
+            .min(self.intervals.len().saturating_sub(1))
     }
 }
 
@@ -183,63 +215,6 @@ pub(super) struct StripPoint {
     /// the rail's slope angle θ).
     pub(super) sin: f64,
     pub(super) cos: f64,
-}
-
-/// The integrals over a piece of wheel.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub(super) struct Integrals {
-    /// `∫c·h dS`, N.
-    pub load: f64,
-    /// `∫c·h·S dS`, N·m.
-    pub moment: f64,
-    /// `∫c·h·sin δ dS`, `∫c·h·cos δ dS`, N.
-    pub sin: f64,
-    pub cos: f64,
-    /// `∫c·h·A dS`, `∫c·h·B dS` (B as the strip stiffness takes it), N/m.
-    pub a: f64,
-    pub b: f64,
-}
-
-impl Integrals {
-    fn add(&mut self, o: &Integrals) {
-        self.load += o.load;
-        self.moment += o.moment;
-        self.sin += o.sin;
-        self.cos += o.cos;
-        self.a += o.a;
-        self.b += o.b;
-    }
-}
-
-/// A piece of the interpenetration: its integrals, its deepest interpenetration, its extent.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct Piece {
-    pub int: Integrals,
-    pub peak: f64,
-    pub from: f64,
-    pub to: f64,
-}
-
-impl Piece {
-    pub(super) fn empty(at: f64) -> Self {
-        Self {
-            int: Integrals::default(),
-            peak: 0.0,
-            from: at,
-            to: at,
-        }
-    }
-
-    pub(super) fn merged(&self, o: &Piece) -> Piece {
-        let mut int = self.int;
-        int.add(&o.int);
-        Piece {
-            int,
-            peak: self.peak.max(o.peak),
-            from: self.from.min(o.from),
-            to: self.to.max(o.to),
-        }
-    }
 }
 
 /// Reusable buffers of the evaluation (one per thread of work).
@@ -313,7 +288,16 @@ impl WheelStrips {
     /// Point k at the pose.
     #[inline]
     pub(super) fn point(&self, ws: &ProfileWheelset, pose: &WheelPose, k: usize) -> StripPoint {
-        let [lateral, bz, dzw] = self.points[k];
+        Self::point_from(ws, pose, self.points[k])
+    }
+
+    /// The point of the wheel at `[e_w + S, z_w − r0, dz_w/dS]` at the pose.
+    #[inline]
+    fn point_from(
+        ws: &ProfileWheelset,
+        pose: &WheelPose,
+        [lateral, bz, dzw]: [f64; 3],
+    ) -> StripPoint {
         let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
         let side = ws.side(sigma);
         let u = pose.base + lateral * cp - sigma * bz * sp;
@@ -336,6 +320,13 @@ impl WheelStrips {
         }
     }
 
+    /// The point of the wheel at any S (not a strip point) at the pose; `None` off the wheel.
+    fn point_at(ws: &ProfileWheelset, pose: &WheelPose, s: f64) -> Option<StripPoint> {
+        let side = ws.side(pose.sigma);
+        let (zw, dzw, _) = side.wheel.derivatives(s)?;
+        Some(Self::point_from(ws, pose, [ws.e_w + s, zw - side.r0, dzw]))
+    }
+
     /// The interpenetration at any S of the wheel (not a strip point), m.
     pub(super) fn h_at(&self, ws: &ProfileWheelset, pose: &WheelPose, s: f64) -> Option<f64> {
         let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
@@ -348,51 +339,25 @@ impl WheelStrips {
         Some(-(g + pose.height) * pose.reduction)
     }
 
-    /// The strip stiffness of interval k (points k, k + 1): Hertz's for the mean curvatures over
-    /// it (module doc), B no smaller than [`MIN_CURVATURE_RATIO`]·A.
-    /// Where a step of the rail's curvature lies inside the interval, the interval is split
-    /// there and c is the length-weighted mean of the parts' (each from its own mean
-    /// curvature): continuous as the step passes through, and near the c of the curvatures on
-    /// either side where the step divides conformal from non-conformal contact (the gauge
-    /// corner's R13 against R80 of 60E1, under the flange root).
-    /// Returns `(c, A, B)`, B the (length-weighted) relative lateral curvature c was taken
-    /// for.
+    /// The strip stiffness between points `p0` and `p1` (no step of the rail's curvature
+    /// between them) of an interval whose wheel has the mean curvature `kw` and the mean
+    /// rolling relative curvature `a_rel`: Hertz's for the mean curvatures (module doc), B no
+    /// smaller than [`MIN_CURVATURE_RATIO`]·A. Returns `(c, A, B)`.
     #[inline]
     fn stiffness(
-        &self,
         stiffness: &StripStiffness,
-        k: usize,
+        [kw, a_rel]: [f64; 2],
         p0: &StripPoint,
         p1: &StripPoint,
     ) -> (f64, f64, f64) {
-        let [kw, a_rel] = self.intervals[k];
-        let b_of = |sin_a: f64, sin_b: f64, du: f64| {
-            let kr = if du != 0.0 { (sin_b - sin_a) / du } else { 0.0 };
-            (0.5 * (kw - kr)).max(MIN_CURVATURE_RATIO * a_rel)
+        let du = p1.u - p0.u;
+        let kr = if du != 0.0 {
+            (p1.sin - p0.sin) / du
+        } else {
+            0.0
         };
-        let (lo, hi) = if p0.u <= p1.u { (p0, p1) } else { (p1, p0) };
-        let first = self.rail_junctions.partition_point(|j| j.0 <= lo.u);
-        let inside = self.rail_junctions[first..]
-            .iter()
-            .take_while(|j| j.0 < hi.u);
-        let (mut u, mut sin) = (lo.u, lo.sin);
-        let (mut c_sum, mut b_sum) = (0.0, 0.0);
-        let mut split = false;
-        for &(uj, sj) in inside {
-            let b = b_of(sin, sj, uj - u);
-            c_sum += (uj - u) * stiffness.at(a_rel, b);
-            b_sum += (uj - u) * b;
-            (u, sin, split) = (uj, sj, true);
-        }
-        if !split {
-            let b = b_of(lo.sin, hi.sin, hi.u - lo.u);
-            return (stiffness.at(a_rel, b), a_rel, b);
-        }
-        let b = b_of(sin, hi.sin, hi.u - u);
-        c_sum += (hi.u - u) * stiffness.at(a_rel, b);
-        b_sum += (hi.u - u) * b;
-        let du = hi.u - lo.u;
-        (c_sum / du, a_rel, b_sum / du)
+        let b = (0.5 * (kw - kr)).max(MIN_CURVATURE_RATIO * a_rel);
+        (stiffness.at(a_rel, b), a_rel, b)
     }
 
     /// Evaluates the wheel at `pose`: the pieces into `scratch.pieces` and the weights of the
@@ -460,17 +425,16 @@ impl WheelStrips {
         Ok(())
     }
 
-    /// The wet part `[ta, tb]` (in t ∈ [0, 1]) of the interval from `p0` to `p1` starting at
-    /// `si` (m along the strip line); `None` where it is dry.
+    /// The wet part `[ta, tb]` (in t ∈ [0, 1]) of the interval `iv` starting at `si` (m along
+    /// the strip line); `None` where it is dry.
     fn wet_part(
         &self,
         ws: &ProfileWheelset,
         pose: &WheelPose,
-        p0: &StripPoint,
-        p1: &StripPoint,
         iv: &Interval,
         si: f64,
     ) -> Option<(f64, f64)> {
+        let (p0, p1) = (iv.p0, iv.p1);
         let wet = |p: &StripPoint| p.h > 0.0;
         match (wet(p0), wet(p1)) {
             (true, true) => Some((0.0, 1.0)),
@@ -482,17 +446,12 @@ impl WheelStrips {
             // The cubic stays below max(h0, h1) + (4/27)·(slope terms) (the Hermite basis
             // functions of the slopes peak at ±4/27): most dry intervals need no more.
             (false, false)
-                if p0.h.max(p1.h) + (4.0 / 27.0) * (p0.dh.max(0.0) - p1.dh.min(0.0)) * STRIP_M
-                    <= 0.0 =>
+                if p0.h.max(p1.h) + (4.0 / 27.0) * (iv.m0.max(0.0) - iv.m1.min(0.0)) <= 0.0 =>
             {
                 None
             }
             (false, false) => match iv.bump() {
-                Some(t)
-                    if self
-                        .h_at(ws, pose, si + t * STRIP_M)
-                        .is_some_and(|h| h > 0.0) =>
-                {
+                Some(t) if self.h_at(ws, pose, si + t * iv.w).is_some_and(|h| h > 0.0) => {
                     Some((iv.root(0.0, t), iv.root(t, 1.0)))
                 }
                 _ => None,
@@ -500,7 +459,8 @@ impl WheelStrips {
         }
     }
 
-    /// The wet stretches of the points k0..=k1 into `segments` (cut at every valley).
+    /// The wet stretches of the points k0..=k1 into `segments` (cut at every valley); an
+    /// interval with steps of the rail's curvature inside is split there (`strip_grid`).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn walk(
         &self,
@@ -527,59 +487,107 @@ impl WheelStrips {
                 }
                 continue;
             }
-            let iv = Interval::new(p0, p1);
-            let si = self.s(i);
-            // The wet part [ta, tb] of the interval (in t ∈ [0, 1]).
-            let Some((ta, tb)) = self.wet_part(ws, pose, p0, p1, &iv, si) else {
-                continue;
-            };
-            if ta >= tb {
-                continue;
-            }
-            let (c, a, b) = self.stiffness(stiffness, i, p0, p1);
-            let iv = Interval { c, a, b, ..iv };
-            let seg = open.get_or_insert((Piece::empty(si + ta * STRIP_M), None));
-            // The peaks and the first valley inside the wet part.
-            let mut cut_at = None;
-            let (crit, nc) = iv.criticals();
-            for &(t, peak) in &crit[..nc] {
-                if t > ta && t < tb {
-                    let v = iv.h(t);
-                    if peak {
-                        seg.0.peak = seg.0.peak.max(v);
-                    } else if cut_at.is_none() {
-                        cut_at = Some((t, v));
-                    }
-                }
-            }
-            seg.0.peak = seg.0.peak.max(if wet(p0) { p0.h } else { 0.0 });
-            seg.0.peak = seg.0.peak.max(if wet(p1) { p1.h } else { 0.0 });
-            match cut_at {
-                Some((tv, hv)) => {
-                    iv.integrate(ta, tv, si, &mut seg.0.int);
-                    seg.0.to = si + tv * STRIP_M;
-                    let done = *seg;
-                    segments.push(done);
-                    let mut next = (Piece::empty(si + tv * STRIP_M), Some(hv));
-                    next.0.peak = if wet(p1) { p1.h } else { 0.0 };
-                    iv.integrate(tv, tb, si, &mut next.0.int);
-                    open = Some(next);
-                }
-                None => iv.integrate(ta, tb, si, &mut seg.0.int),
-            }
-            if let Some(seg) = open.as_mut() {
-                seg.0.to = si + tb * STRIP_M;
-            }
-            // The stretch ends inside the interval or at a dry point.
-            if tb < 1.0 || !wet(p1) {
-                if let Some(seg) = open.take() {
-                    segments.push(seg);
-                }
-            }
+            let [kw, a_rel, _] = self.intervals[i];
+            self.parts(ws, pose, i, p0, p1, |a, b, si, w| {
+                let c = Self::stiffness(stiffness, [kw, a_rel], a, b);
+                self.add(ws, pose, Interval::new(a, b, w), c, si, &mut open, segments);
+            })?;
         }
         if let Some(seg) = open.take() {
             segments.push(seg);
         }
         Ok(())
+    }
+
+    /// Interval i from `p0` to `p1` at `pose` in parts `f(a, b, S of a, length)`: split where a
+    /// step of the rail's curvature lies between them (a point evaluated at the S whose rail
+    /// coordinate is the step's, linear in u between the ends), whole elsewhere.
+    pub(super) fn parts(
+        &self,
+        ws: &ProfileWheelset,
+        pose: &WheelPose,
+        i: usize,
+        p0: &StripPoint,
+        p1: &StripPoint,
+        mut f: impl FnMut(&StripPoint, &StripPoint, f64, f64),
+    ) -> Result<(), &'static str> {
+        let (si, w) = (self.s(i), self.width(i));
+        let first = self.rail_junctions.partition_point(|j| j.0 <= p0.u);
+        let inside = self.rail_junctions[first..]
+            .iter()
+            .take_while(|j| j.0 < p1.u);
+        let mut from = (*p0, si);
+        for &(uj, _) in inside {
+            let sm = si + w * (uj - p0.u) / (p1.u - p0.u);
+            let pm = Self::point_at(ws, pose, sm).ok_or(EDGE)?;
+            f(&from.0, &pm, from.1, sm - from.1);
+            from = (pm, sm);
+        }
+        f(&from.0, p1, from.1, si + w - from.1);
+        Ok(())
+    }
+
+    /// Adds the wet part of interval `iv` (starting at `si`, strip stiffness and curvatures
+    /// `(c, A, B)`) to the open segment, closing it at a valley inside or where the stretch
+    /// ends.
+    #[allow(clippy::too_many_arguments)]
+    fn add(
+        &self,
+        ws: &ProfileWheelset,
+        pose: &WheelPose,
+        iv: Interval,
+        (c, a, b): (f64, f64, f64),
+        si: f64,
+        open: &mut Option<(Piece, Option<f64>)>,
+        segments: &mut Vec<(Piece, Option<f64>)>,
+    ) {
+        let wet = |p: &StripPoint| p.h > 0.0;
+        // The wet part [ta, tb] of the interval (in t ∈ [0, 1]).
+        let Some((ta, tb)) = self.wet_part(ws, pose, &iv, si) else {
+            return;
+        };
+        if ta >= tb {
+            return;
+        }
+        let (p0, p1, w) = (iv.p0, iv.p1, iv.w);
+        let iv = Interval { c, a, b, ..iv };
+        let seg = open.get_or_insert((Piece::empty(si + ta * w), None));
+        // The peaks and the first valley inside the wet part.
+        let mut cut_at = None;
+        let (crit, nc) = iv.criticals();
+        for &(t, peak) in &crit[..nc] {
+            if t > ta && t < tb {
+                let v = iv.h(t);
+                if peak {
+                    seg.0.peak = seg.0.peak.max(v);
+                } else if cut_at.is_none() {
+                    cut_at = Some((t, v));
+                }
+            }
+        }
+        seg.0.peak = seg.0.peak.max(if wet(p0) { p0.h } else { 0.0 });
+        seg.0.peak = seg.0.peak.max(if wet(p1) { p1.h } else { 0.0 });
+        match cut_at {
+            Some((tv, hv)) => {
+                iv.integrate(ta, tv, si, &mut seg.0.int);
+                seg.0.to = si + tv * w;
+                let done = *seg;
+                segments.push(done);
+                let mut next = (Piece::empty(si + tv * w), Some(hv));
+                next.0.peak = if wet(p1) { p1.h } else { 0.0 };
+                iv.integrate(tv, tb, si, &mut next.0.int);
+                *open = Some(next);
+            }
+            None => iv.integrate(ta, tb, si, &mut seg.0.int),
+        }
+        if let Some(seg) = open.as_mut() {
+            seg.0.to = si + tb * w;
+        }
+        // The stretch ends inside the interval or at a dry point.
+        if (tb < 1.0 || !wet(p1))
+            && let Some(seg) = open.take()
+        {
+            segments.push(seg);
+        }
     }
 }

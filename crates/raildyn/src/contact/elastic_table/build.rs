@@ -7,7 +7,7 @@ use super::{
     pose_at,
 };
 use crate::contact::elastic_interval::Interval;
-use crate::contact::elastic_strips::{Piece, STRIP_M, StripPoint, WheelPose};
+use crate::contact::elastic_strips::{Piece, StripPoint, WheelPose};
 use crate::contact::profile_wheelset::ProfileWheelset;
 
 /// A node's layer: the points at one roll, and their basins.
@@ -138,7 +138,7 @@ fn layer(cx: &Context<'_>, sigma: f64, u_o: f64, roll: f64) -> Layer {
     let points: Vec<StripPoint> = (0..cx.strips.len())
         .map(|k| cx.strips.point(cx.ws, &pose, k))
         .collect();
-    let basins = basins(cx, &points);
+    let basins = basins(cx, &pose, &points);
     Layer {
         pose,
         points,
@@ -149,7 +149,7 @@ fn layer(cx: &Context<'_>, sigma: f64, u_o: f64, roll: f64) -> Layer {
 /// The basins of `points` (level 0): between the maxima of G (the valleys of h), each with its
 /// minimum; those never wet while the deepest is within the table dropped, the shallowest
 /// maxima removed beyond [`MAX_BASINS`].
-fn basins(cx: &Context<'_>, points: &[StripPoint]) -> Vec<RawBasin> {
+fn basins(cx: &Context<'_>, pose: &WheelPose, points: &[StripPoint]) -> Vec<RawBasin> {
     let rho = cx.reduction;
     let g_of = |h: f64| -h / rho;
     let mut out: Vec<RawBasin> = Vec::new();
@@ -186,23 +186,29 @@ fn basins(cx: &Context<'_>, points: &[StripPoint]) -> Vec<RawBasin> {
             consider(&mut b, s0, p0.h);
             b
         });
-        let iv = Interval::new(p0, p1);
-        let (crit, nc) = iv.criticals();
-        for &(t, peak) in &crit[..nc] {
-            let s = s0 + t * STRIP_M;
-            let h = iv.h(t);
-            if peak {
-                consider(b, s, h);
-            } else {
-                let mut done = *b;
-                done.hi = s;
-                done.valley = g_of(h);
-                out.push(done);
-                *b = start(s);
+        // Split at the rail's curvature steps as the walk splits (`WheelStrips::parts`).
+        let split = cx.strips.parts(cx.ws, pose, i, p0, p1, |a, c, s0, w| {
+            let iv = Interval::new(a, c, w);
+            let (crit, nc) = iv.criticals();
+            for &(t, peak) in &crit[..nc] {
+                let s = s0 + t * w;
+                let h = iv.h(t);
+                if peak {
+                    consider(b, s, h);
+                } else {
+                    let mut done = *b;
+                    done.hi = s;
+                    done.valley = g_of(h);
+                    out.push(done);
+                    *b = start(s);
+                }
             }
+        });
+        if split.is_err() {
+            continue;
         }
         if i + 2 == points.len() {
-            consider(b, s0 + STRIP_M, p1.h);
+            consider(b, cx.strips.s(i + 1), p1.h);
         }
     }
     if let Some(mut b) = cur.take() {
@@ -264,7 +270,7 @@ fn sample_basin(cx: &Context<'_>, l: &Layer, rb: &RawBasin) -> (Vec<Sample>, usi
     let rho = cx.reduction;
     let pts = &l.points;
     let n = pts.len();
-    let index = |s: f64| ((s - cx.strips.s(0)) / STRIP_M).floor().max(0.0) as usize;
+    let index = |s: f64| cx.strips.interval_at(s);
     let (k_lo, k_hi) = (index(rb.lo).min(n - 1), (index(rb.hi) + 1).min(n - 1));
     // The points that can be wet at the deepest level, and one beyond on either side.
     let limit = rb.g + 1.5 * DEPTH_MAX_M;
