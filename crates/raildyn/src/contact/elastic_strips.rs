@@ -31,7 +31,8 @@ use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
 /// takes longer steps, multiples of it, where they are not). A uniform 0.4 mm moved curving
 /// results on S1002/60E1 at 1:40 (150 m – 10 km, Polach) by at most 1.1 µm in y, 0.25 % in yaw,
 /// 4e-4 in Y/Q, but next to the steep flank at 1:20 its cubics overshot where 0.2 mm's do not
-/// (three of 2,943 radii of a sweep failed with 0.4 mm, none with 0.2 mm): the flank keeps 0.2 mm.
+/// (three of 2,943 radii of a sweep failed with 0.4 mm, none with 0.2 mm): the curved flange
+/// root keeps 0.2 mm.
 pub const STRIP_M: f64 = 2e-4;
 
 /// Points per block of the dry test.
