@@ -12,6 +12,18 @@ const GAUSS: [(f64, f64); 3] = [
     (0.887_298_334_620_741_7, 5.0 / 18.0),
 ];
 
+/// The cubic Hermite interpolant at `t ∈ [0, 1]` through `v0` and `v1` with the slopes times the
+/// length `m0`, `m1`.
+#[inline]
+pub(super) fn hermite(v0: f64, m0: f64, v1: f64, m1: f64, t: f64) -> f64 {
+    let t2 = t * t;
+    let t3 = t2 * t;
+    v0 * (2.0 * t3 - 3.0 * t2 + 1.0)
+        + m0 * (t3 - 2.0 * t2 + t)
+        + v1 * (3.0 * t2 - 2.0 * t3)
+        + m1 * (t3 - t2)
+}
+
 /// The Hermite cubic of h between two points, `t ∈ [0, 1]`.
 pub(super) struct Interval<'a> {
     pub(super) p0: &'a StripPoint,
@@ -44,13 +56,7 @@ impl<'a> Interval<'a> {
 
     #[inline]
     pub(super) fn h(&self, t: f64) -> f64 {
-        let (h0, h1) = (self.p0.h, self.p1.h);
-        let t2 = t * t;
-        let t3 = t2 * t;
-        h0 * (2.0 * t3 - 3.0 * t2 + 1.0)
-            + self.m0 * (t3 - 2.0 * t2 + t)
-            + h1 * (3.0 * t2 - 2.0 * t3)
-            + self.m1 * (t3 - t2)
+        hermite(self.p0.h, self.m0, self.p1.h, self.m1, t)
     }
 
     #[inline]

@@ -3,8 +3,8 @@
 //! are contact patches.
 //!
 //! The wheel is cut into strips at fixed points of its profile coordinate S: [`STRIP_M`] apart
-//! where the profiles are curved, twice as far apart where they are smooth
-//! (`strip_grid`). At each point the vertical interpenetration `h = −(g + z)·ρ` (g the gap of `profile_gap`, ρ the
+//! where the profiles are curved, twice as far apart where they are smooth (`strip_grid`). At
+//! each point the vertical interpenetration `h = −(g + z)·ρ` (g the gap of `profile_gap`, ρ the
 //! penetration reduction), its slope along S and the direction of the rail's normal are
 //! evaluated once; between two points h is the cubic Hermite interpolant of those values and
 //! slopes (exact for a cubic gap), its zeros, peaks and valleys found on that cubic, and the
@@ -69,8 +69,8 @@ pub(super) struct WheelStrips {
     /// Per point: `e_w + S`, `z_w − r0`, `dz_w/dS`.
     points: Vec<[f64; 3]>,
     /// Per interval (point k to k + 1): the wheel's mean curvature, the mean rolling relative
-    /// curvature `A = cos δ_w/(2r)`, the length, m.
-    intervals: Vec<[f64; 3]>,
+    /// curvature `A = cos δ_w/(2r)`.
+    intervals: Vec<[f64; 2]>,
     /// Per block: lateral min, max, `z_w − r0` min, max.
     blocks: Vec<[f64; 4]>,
     /// The rail's local u of bin 0, and the highest rail height in each bin (with a margin
@@ -111,11 +111,9 @@ impl WheelStrips {
         let intervals = full
             .windows(2)
             .map(|w| {
-                let width = w[1][0] - w[0][0];
                 [
-                    (w[1][4] - w[0][4]) / width,
+                    (w[1][4] - w[0][4]) / (w[1][0] - w[0][0]),
                     0.5 * (w[0][5] + w[1][5]),
-                    width,
                 ]
             })
             .collect();
@@ -177,7 +175,7 @@ impl WheelStrips {
 
     /// The length of interval k (points k, k + 1), m.
     pub(super) fn width(&self, k: usize) -> f64 {
-        self.intervals[k][2]
+        self.s[k + 1] - self.s[k]
     }
 
     /// The interval holding S (the first or the last where S lies beyond the points).
@@ -185,7 +183,7 @@ impl WheelStrips {
         self.s
             .partition_point(|&x| x <= s)
             .saturating_sub(1)
-            .min(self.intervals.len().saturating_sub(1))
+            .min(self.s.len().saturating_sub(2))
     }
 }
 
@@ -488,9 +486,9 @@ impl WheelStrips {
                 }
                 continue;
             }
-            let [kw, a_rel, _] = self.intervals[i];
+            let curvatures = self.intervals[i];
             self.parts(ws, pose, i, p0, p1, |a, b, si, w| {
-                let c = Self::stiffness(stiffness, [kw, a_rel], a, b);
+                let c = Self::stiffness(stiffness, curvatures, a, b);
                 self.add(ws, pose, Interval::new(a, b, w), c, si, &mut open, segments);
             })?;
         }

@@ -246,6 +246,18 @@ impl WheelTable {
             .as_ref()
     }
 
+    /// Cell j of layer k, between its nodes `na` and `nb`, as a part of no halvings.
+    fn cell<'a>(&self, j: usize, k: usize, na: &'a Node, nb: &'a Node) -> Part<'a> {
+        Part {
+            u0: self.u_first + j as f64 * NODE_M,
+            width: NODE_M,
+            na,
+            nb,
+            k,
+            depth: 0,
+        }
+    }
+
     /// `part` split at its middle: the node there (at its own rigid roll's layer) and its
     /// halves' checks.
     fn split(&self, cx: &Context<'_>, part: &Part<'_>) -> Option<Split> {
@@ -362,8 +374,8 @@ impl WheelTable {
         let Query { t, level, roll, .. } = q;
         let (na, nb) = (self.node(cx, j, k)?, self.node(cx, j + 1, k)?);
         let i = j * ROLL_LAYERS + k;
-        let u0 = self.u_first + j as f64 * NODE_M;
-        let agrees = *self.cells[i].get_or_init(|| self.span_agrees(cx, u0, NODE_M, na, nb));
+        let part = self.cell(j, k, na, nb);
+        let agrees = *self.cells[i].get_or_init(|| self.span_agrees(cx, part.u0, NODE_M, na, nb));
         if agrees
             && Span::new(na, nb, NODE_M, roll)?
                 .pieces(t, level, cx.reduction, scratch)
@@ -373,14 +385,6 @@ impl WheelTable {
         }
         // Where the cell fails its check, or its interpolation at this pose (a wet basin on one
         // node only, a depth beyond one node's samples), its halves.
-        let part = Part {
-            u0,
-            width: NODE_M,
-            na,
-            nb,
-            k,
-            depth: 0,
-        };
         let split = self.halves[i]
             .get_or_init(|| self.split(cx, &part))
             .as_ref()?;

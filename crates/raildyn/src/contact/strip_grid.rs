@@ -14,6 +14,7 @@
 //! too. The points are a subset of the fixed [`STRIP_M`] grid: fixed along the wheel, so that
 //! the contact stays continuous in the pose.
 
+use super::elastic_interval::hermite;
 pub use super::elastic_strips::STRIP_M;
 use crate::profile::Profile;
 
@@ -48,15 +49,10 @@ fn hermite_error(profile: &Profile, a: f64, w: f64) -> f64 {
     let (Some((z0, d0)), Some((z1, d1))) = (at(a), at(a + w)) else {
         return f64::INFINITY;
     };
-    let (m0, m1) = (d0 * w, d1 * w);
     (1..=SAMPLES)
         .map(|i| {
             let t = i as f64 / (SAMPLES + 1) as f64;
-            let (t2, t3) = (t * t, t * t * t);
-            let cubic = z0 * (2.0 * t3 - 3.0 * t2 + 1.0)
-                + m0 * (t3 - 2.0 * t2 + t)
-                + z1 * (3.0 * t2 - 2.0 * t3)
-                + m1 * (t3 - t2);
+            let cubic = hermite(z0, d0 * w, z1, d1 * w, t);
             at(a + t * w).map_or(f64::INFINITY, |(z, _)| (z - cubic).abs())
         })
         .fold(0.0, f64::max)
@@ -100,14 +96,13 @@ pub(super) fn points(
     (first, last): (i64, i64),
 ) -> Vec<i64> {
     let steps = rail_steps(rail, junctions);
-    let (lo, hi) = rail.range();
+    let lo = rail.range().0;
     // The rail's longest step over the stretches under wheel stretch [s, s + w].
     let rail_allows = |s: f64, w: f64| {
         let a = ((s + offset - PARTNER_WINDOW_M - lo) / STRIP_M).floor();
         let b = ((s + w + offset + PARTNER_WINDOW_M - lo) / STRIP_M).ceil();
-        // Beyond the rail's ends the wheel touches nothing.
-        let a = a.max(0.0) as usize;
-        let b = (b.min((hi - lo) / STRIP_M).max(0.0) as usize).min(steps.len());
+        // Beyond the rail's ends the wheel touches nothing (`as` takes a negative to 0).
+        let (a, b) = (a as usize, (b as usize).min(steps.len()));
         steps[a.min(b)..b]
             .iter()
             .copied()

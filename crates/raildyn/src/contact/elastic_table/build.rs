@@ -187,11 +187,11 @@ fn basins(cx: &Context<'_>, pose: &WheelPose, points: &[StripPoint]) -> Vec<RawB
             b
         });
         // Split at the rail's curvature steps as the walk splits (`WheelStrips::parts`).
-        let split = cx.strips.parts(cx.ws, pose, i, p0, p1, |a, c, s0, w| {
+        let split = cx.strips.parts(cx.ws, pose, i, p0, p1, |a, c, sa, w| {
             let iv = Interval::new(a, c, w);
             let (crit, nc) = iv.criticals();
             for &(t, peak) in &crit[..nc] {
-                let s = s0 + t * w;
+                let s = sa + t * w;
                 let h = iv.h(t);
                 if peak {
                     consider(b, s, h);

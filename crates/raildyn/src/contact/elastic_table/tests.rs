@@ -71,15 +71,7 @@ fn a_failing_cell_s_half_that_holds_is_interpolated_and_agrees() {
         if table.span_agrees(&cx, u0, NODE_M, na, nb) {
             continue;
         }
-        let part = Part {
-            u0,
-            width: NODE_M,
-            na,
-            nb,
-            k,
-            depth: 0,
-        };
-        let Some(split) = table.split(&cx, &part) else {
+        let Some(split) = table.split(&cx, &table.cell(j, k, na, nb)) else {
             continue;
         };
         for (half, t) in [(0, 0.3), (1, 0.7)] {
