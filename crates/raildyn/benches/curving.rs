@@ -67,8 +67,9 @@ fn radius_sweep_1000(b: Bencher, given_coefficients: bool) {
 }
 
 /// Issue 12: one solve on S1002/60E1 at 1:40 with the elastic multi-point contact (cold), at
-/// 2000 m (tread) and 300 m (flange contact). Target ≤ 200 µs.
-#[divan::bench(args = [2000.0, 300.0], sample_count = 20)]
+/// 2000 m (tread), 300 m (the leading wheelset on its flange root, below raildyn's flange flag
+/// of 0.5 rad) and 250, 200, 150 m (flange contact). Target ≤ 200 µs with flange contact.
+#[divan::bench(args = [2000.0, 300.0, 250.0, 200.0, 150.0], sample_count = 20)]
 fn one_solve_elastic_profiles(b: Bencher, radius_m: f64) {
     let c = load(
         None,

@@ -222,6 +222,24 @@ impl ElasticProfileContact {
         self.wheel_routed(sigma, pose, scratch, Route::Split)
     }
 
+    /// Both wheels' patches (left, right) at `pose` into `out`: as
+    /// [`ElasticProfileContact::wheel_split`] gives each where `split`, else as
+    /// [`ElasticProfileContact::wheel_direct`] does (steady curving's two stages; the roll's
+    /// sine and cosine taken once). On an error `out` holds no meaningful patches.
+    pub fn wheels_for_curving_into(
+        &self,
+        pose: &WheelsetPose,
+        split: bool,
+        scratch: &mut ElasticScratch,
+        out: &mut [WheelPatches; 2],
+    ) -> Result<(), ContactError> {
+        let route = if split { Route::Split } else { Route::Direct };
+        let roll = pose.roll_rad.sin_cos();
+        let [left, right] = out;
+        self.wheel_by(1.0, pose, 0.0, scratch, (route, roll), left)?;
+        self.wheel_by(-1.0, pose, 0.0, scratch, (route, roll), right)
+    }
+
     /// Wheel `sigma`'s patches at `pose` on the nominal gauge, by `route`, returned.
     fn wheel_routed(
         &self,

@@ -97,6 +97,12 @@ impl WheelPatches {
     /// The same patches with the wheelset yawed by `yaw_rad` on wheel `sigma`: the yaw moves
     /// the contacts longitudinally alone (module doc).
     pub fn with_yaw(mut self, sigma: f64, yaw_rad: f64) -> Self {
+        self.set_yaw(sigma, yaw_rad);
+        self
+    }
+
+    /// [`WheelPatches::with_yaw`] in place.
+    pub fn set_yaw(&mut self, sigma: f64, yaw_rad: f64) {
         let at = |p: &mut Patch| {
             let [sd, cd] = p.angle_sin_cos;
             let c = &mut p.contact;
@@ -104,7 +110,6 @@ impl WheelPatches {
         };
         self.patches.iter_mut().flatten().for_each(at);
         self.merged.iter_mut().flatten().for_each(at);
-        self
     }
 }
 

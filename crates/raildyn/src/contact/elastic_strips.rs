@@ -19,12 +19,13 @@
 //! flat stretch, a valley moving between intervals, a junction moving through an interval (its
 //! part shrinks to nothing at either end) change the integrals smoothly.
 //!
-//! Blocks of [`BLOCK`] points whose interpenetration is negative everywhere (a lower bound of the
-//! gap from the block's extent and the highest rail under it) are skipped unevaluated.
+//! Stretches of points whose interpenetration is negative everywhere by a bound are skipped
+//! unevaluated (`strip_dry`), and so are dry intervals between evaluated points.
 
 use super::elastic_interval::Interval;
 pub(super) use super::elastic_interval::{Integrals, Piece};
 use super::profile_wheelset::ProfileWheelset;
+use super::strip_dry::DryTest;
 use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
 
 /// The finest spacing of the strips, m: 0.2 mm, where the profiles are curved (`strip_grid`
@@ -34,12 +35,6 @@ use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
 /// (three of 2,943 radii of a sweep failed with 0.4 mm, none with 0.2 mm): the curved flange
 /// root keeps 0.2 mm.
 pub const STRIP_M: f64 = 2e-4;
-
-/// Points per block of the dry test.
-const BLOCK: usize = 16;
-
-/// Width of the rail's bins for the dry test (the highest rail in each), m.
-const RAIL_BIN_M: f64 = 5e-4;
 
 /// A valley inside a wet region cuts it into two patches by degrees: with `q` the valley's
 /// depth below the shallower of its two peaks relative to that peak's interpenetration, not at
@@ -71,12 +66,8 @@ pub(super) struct WheelStrips {
     /// Per interval (point k to k + 1): the wheel's mean curvature, the mean rolling relative
     /// curvature `A = cos δ_w/(2r)`.
     intervals: Vec<[f64; 2]>,
-    /// Per block: lateral min, max, `z_w − r0` min, max.
-    blocks: Vec<[f64; 4]>,
-    /// The rail's local u of bin 0, and the highest rail height in each bin (with a margin
-    /// for the spline between its samples), m.
-    rail_u0: f64,
-    rail_max: Vec<f64>,
+    /// The test that skips dry stretches unevaluated.
+    dry: DryTest,
     /// The steps of the rail's curvature (where its arcs meet): u and `sin θ` there, ascending.
     rail_junctions: Vec<(f64, f64)>,
 }
@@ -117,48 +108,12 @@ impl WheelStrips {
                 ]
             })
             .collect();
-        let blocks = points
-            .chunks(BLOCK)
-            .map(|c| {
-                c.iter().fold(
-                    [
-                        f64::INFINITY,
-                        f64::NEG_INFINITY,
-                        f64::INFINITY,
-                        f64::NEG_INFINITY,
-                    ],
-                    |m, p| {
-                        [
-                            m[0].min(p[0]),
-                            m[1].max(p[0]),
-                            m[2].min(p[1]),
-                            m[3].max(p[1]),
-                        ]
-                    },
-                )
-            })
-            .collect();
-        let (u_lo, u_hi) = side.rail.range();
-        let bins = ((u_hi - u_lo) / RAIL_BIN_M).ceil().max(1.0) as usize;
-        let rail_max = (0..bins)
-            .map(|j| {
-                let lo = u_lo + j as f64 * RAIL_BIN_M;
-                (0..=32)
-                    .filter_map(|i| {
-                        side.rail
-                            .height((lo + i as f64 * RAIL_BIN_M / 32.0).min(u_hi))
-                    })
-                    .fold(f64::NEG_INFINITY, f64::max)
-                    + 1e-8
-            })
-            .collect();
+        let dry = DryTest::new(&points, &side.rail);
         Self {
             s: full.iter().map(|p| p[0]).collect(),
             points,
             intervals,
-            blocks,
-            rail_u0: u_lo,
-            rail_max,
+            dry,
             rail_junctions,
         }
     }
@@ -236,54 +191,6 @@ pub struct ElasticScratch {
 pub(super) const EDGE: &str = "the wheel sinks into its rail at the end of a profile";
 
 impl WheelStrips {
-    /// The blocks that may be wet, as point ranges (inclusive, with the dry point on either
-    /// side), into `out`.
-    fn wet_ranges(&self, pose: &WheelPose, ws_r_ref: f64, out: &mut Vec<(usize, usize)>) {
-        out.clear();
-        let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
-        let n = self.points.len();
-        let bins = self.rail_max.len();
-        let mut open: Option<usize> = None;
-        for (b, bx) in self.blocks.iter().enumerate() {
-            let mut u_min = f64::INFINITY;
-            let mut u_max = f64::NEG_INFINITY;
-            let mut zt_min = f64::INFINITY;
-            for lat in [bx[0], bx[1]] {
-                for bz in [bx[2], bx[3]] {
-                    let u = pose.base + lat * cp - sigma * bz * sp;
-                    let zt = sigma * lat * sp + bz * cp;
-                    u_min = u_min.min(u);
-                    u_max = u_max.max(u);
-                    zt_min = zt_min.min(zt);
-                }
-            }
-            // The bins' positions; `as` truncates (and takes a negative to 0), the floor where
-            // they are not negative, without a call to `floor` on a target without SSE4.1.
-            let x0 = (u_min - self.rail_u0) / RAIL_BIN_M;
-            let x1 = (u_max - self.rail_u0) / RAIL_BIN_M;
-            let maybe_wet = if x1 < 0.0 || x0 >= bins as f64 {
-                false
-            } else {
-                let (j0, j1) = (x0 as usize, (x1 as usize).min(bins - 1));
-                let top = self.rail_max[j0..=j1]
-                    .iter()
-                    .fold(f64::NEG_INFINITY, |m, &v| m.max(v));
-                zt_min - (top - ws_r_ref) + pose.height < 0.0
-            };
-            match (maybe_wet, open) {
-                (true, None) => open = Some(b),
-                (false, Some(b0)) => {
-                    out.push(((b0 * BLOCK).saturating_sub(1), (b * BLOCK).min(n - 1)));
-                    open = None;
-                }
-                _ => {}
-            }
-        }
-        if let Some(b0) = open {
-            out.push(((b0 * BLOCK).saturating_sub(1), n - 1));
-        }
-    }
-
     /// Point k at the pose.
     #[inline]
     pub(super) fn point(&self, ws: &ProfileWheelset, pose: &WheelPose, k: usize) -> StripPoint {
@@ -376,7 +283,7 @@ impl WheelStrips {
             cuts,
             ..
         } = scratch;
-        self.wet_ranges(pose, ws.r_ref, ranges);
+        self.dry.wet_ranges(pose, ws.r_ref, ranges);
         points.resize(self.points.len(), StripPoint::default());
         segments.clear();
         for &(k0, k1) in ranges.iter() {
@@ -486,6 +393,9 @@ impl WheelStrips {
                 }
                 continue;
             }
+            if self.dry_whole(i, p0, p1) {
+                continue;
+            }
             let curvatures = self.intervals[i];
             self.parts(ws, pose, i, p0, p1, |a, b, si, w| {
                 let c = Self::stiffness(stiffness, curvatures, a, b);
@@ -496,6 +406,25 @@ impl WheelStrips {
             segments.push(seg);
         }
         Ok(())
+    }
+
+    /// Whether interval i between the dry points `p0` and `p1` stays dry in one part: no step
+    /// of the rail's curvature between them, and its cubic below zero by the bound of
+    /// `wet_part` (taken with the same length as `parts` gives it). Most of the intervals a
+    /// wet range holds are such, and are skipped before their parts, stiffness and cubic.
+    #[inline]
+    fn dry_whole(&self, i: usize, p0: &StripPoint, p1: &StripPoint) -> bool {
+        if p0.h > 0.0 || p1.h > 0.0 {
+            return false;
+        }
+        let si = self.s(i);
+        let w = si + self.width(i) - si;
+        let (m0, m1) = (p0.dh * w, p1.dh * w);
+        if p0.h.max(p1.h) + (4.0 / 27.0) * (m0.max(0.0) - m1.min(0.0)) > 0.0 {
+            return false;
+        }
+        let first = self.rail_junctions.partition_point(|j| j.0 <= p0.u);
+        self.rail_junctions.get(first).is_none_or(|j| j.0 >= p1.u)
     }
 
     /// Interval i from `p0` to `p1` at `pose` in parts `f(a, b, S of a, length)`: split where a

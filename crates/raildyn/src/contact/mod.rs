@@ -23,6 +23,7 @@ mod profile_roll;
 pub mod profile_search;
 pub mod profile_table;
 pub mod profile_wheelset;
+mod strip_dry;
 pub mod strip_grid;
 pub mod strip_stiffness;
 pub mod two_arc;

@@ -53,7 +53,15 @@ impl Segment {
             Columns::Splines(c) => {
                 let y = y.clamp(self.lo, self.hi);
                 match c.first().and_then(|s| s.interval(y)) {
-                    Some(i) => std::array::from_fn(|j| c[j].value_in(i, y)),
+                    // A loop, not `array::from_fn`, whose closure the compiler stopped
+                    // inlining on 2026-12-18 (+1 M instructions on the free wheelset's 20 s).
+                    Some(i) => {
+                        let mut v = [0.0; COLUMNS];
+                        for (x, s) in v.iter_mut().zip(c) {
+                            *x = s.value_in(i, y);
+                        }
+                        v
+                    }
                     None => [f64::NAN; COLUMNS],
                 }
             }

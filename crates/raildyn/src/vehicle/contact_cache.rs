@@ -2,7 +2,7 @@
 //! coefficients kept between calls at the same curvatures (finite-difference Jacobians, the
 //! time domain's passes), rescaled by the load where only the load changed.
 
-use super::wheelset::{CoefficientSource, CreepModel, WheelsetCreepError};
+use super::wheelset::{CoefficientSource, CreepModel, WheelResult, WheelsetCreepError};
 use crate::contact::ContactCurvatures;
 use crate::creep::kalker::shear_modulus;
 use crate::creep::{CreepCoefficients, CreepForces, CreepInput, hertz, kalker_coefficients};
@@ -15,6 +15,23 @@ pub struct ContactCache {
     a_m: f64,
     b_m: f64,
     coefficients: CreepCoefficients,
+}
+
+impl ContactCache {
+    /// The cache that gives back `r`'s Hertz ellipse and coefficients for a contact of `r`'s
+    /// curvatures at the load `normal_n`, where that is `r`'s own load (at another load the
+    /// cache would scale them, which is not the same to rounding); `None` where `r` has no
+    /// ellipse or another load.
+    pub(crate) fn of_result(r: &WheelResult, normal_n: f64) -> Option<Self> {
+        let k = r.contact.curvatures?;
+        let [a_m, b_m] = r.semi_axes_m?;
+        (r.normal_force_n == normal_n).then_some(Self {
+            key: [k.a_per_m(), k.b_per_m(), normal_n],
+            a_m,
+            b_m,
+            coefficients: r.coefficients,
+        })
+    }
 }
 
 impl CreepModel {

@@ -3,6 +3,7 @@
 //! only partly (docs/model.md §12.3).
 
 use super::Effects;
+use super::contact_cache::ContactCache;
 use super::wheelset::{
     CreepModel, Kinematics, Motion, WheelResult, WheelsetError, WheelsetForces, point_forces_at,
     resultants_in_place,
@@ -74,6 +75,33 @@ pub fn elastic_wheelset_forces_into(
     effects: Effects,
     out: &mut WheelsetForces,
 ) -> Result<(), WheelsetError> {
+    elastic_wheelset_forces_reusing(
+        patches,
+        state,
+        motion,
+        rolling_radius_m,
+        creep,
+        effects,
+        None,
+        out,
+    )
+}
+
+/// [`elastic_wheelset_forces_into`] reusing the Hertz ellipse and Kalker's coefficients of
+/// `reuse` (forces of the same patches at another yaw or spin: a Jacobian's column) where a
+/// patch's curvatures and load are those of the result at its place: the same numbers without
+/// computing them again.
+#[allow(clippy::too_many_arguments)]
+pub fn elastic_wheelset_forces_reusing(
+    patches: [&WheelPatches; 2],
+    state: &ElasticState,
+    motion: &Motion,
+    rolling_radius_m: f64,
+    creep: &CreepModel,
+    effects: Effects,
+    reuse: Option<&WheelsetForces>,
+    out: &mut WheelsetForces,
+) -> Result<(), WheelsetError> {
     let k = Kinematics::new(
         state.y_m,
         state.yaw_rad,
@@ -88,7 +116,7 @@ pub fn elastic_wheelset_forces_into(
         } else {
             (-1.0, "right")
         };
-        let at = |p: &crate::contact::elastic::Patch| {
+        let at = |p: &crate::contact::elastic::Patch, mut cache: Option<ContactCache>| {
             point_forces_at(
                 &k,
                 sigma,
@@ -97,7 +125,7 @@ pub fn elastic_wheelset_forces_into(
                 p.normal_force_n,
                 creep,
                 effects,
-                &mut None,
+                &mut cache,
             )
             .map_err(|source| WheelsetError::Creep {
                 wheel: name,
@@ -105,14 +133,17 @@ pub fn elastic_wheelset_forces_into(
             })
         };
         out.clear();
-        for p in patches[j].iter() {
-            out.push(at(p)?);
+        for (i, p) in patches[j].iter().enumerate() {
+            let cache = reuse
+                .and_then(|f| f.wheels[j].iter().nth(i))
+                .and_then(|r| ContactCache::of_result(r, p.normal_force_n));
+            out.push(at(p, cache)?);
         }
         // A partly cut pair: the forces blended toward those of their union.
         for i in 0..out.len().saturating_sub(1) {
             let w = patches[j].cut_weight(i);
             if let Some(m) = patches[j].merged(i).filter(|_| w < 1.0) {
-                let union = at(m)?;
+                let union = at(m, None)?;
                 if let (Some(a), Some(b)) = out.pair_mut(i) {
                     blend(a, b, &union, 1.0 - w);
                 }

@@ -12,9 +12,9 @@
 use super::CurvingError;
 use crate::contact::elastic::{WheelPatches, WheelsetPose};
 use crate::numerics::newton::NewtonSystem;
+use crate::vehicle::wheelset_elastic::elastic_wheelset_forces_reusing;
 use crate::vehicle::{
-    BogieModel, ContactCache, ElasticState, Motion, WheelsetForces, WheelsetState,
-    elastic_wheelset_forces, wheelset_forces,
+    BogieModel, ContactCache, ElasticState, Motion, WheelsetForces, WheelsetState, wheelset_forces,
 };
 use std::cell::RefCell;
 
@@ -133,6 +133,22 @@ pub(super) struct WheelsetEval {
     pub primary_terms: [f64; 2],
 }
 
+impl WheelsetEval {
+    /// An evaluation to be written by [`Equations::wheelset_into`].
+    pub fn empty() -> Self {
+        Self {
+            residual: [0.0; index::PER_WHEELSET],
+            caches: [None, None],
+            forces: WheelsetForces::none(),
+            patches: None,
+            primary_lateral_n: 0.0,
+            primary_yaw_n_m: 0.0,
+            floor: [0.0; index::PER_WHEELSET],
+            primary_terms: [0.0; 2],
+        }
+    }
+}
+
 /// Round-off of a sum relative to its largest term: 64 ulps.
 const ROUND_OFF: f64 = 64.0 * f64::EPSILON;
 
@@ -153,28 +169,22 @@ pub(super) struct Equations<'a> {
 }
 
 impl Equations<'_> {
-    /// Wheelset `i` (0 leading, 1 trailing) with own unknowns `w` (`[y, α, ω, n1, n2]`), the
-    /// bogie at `(Y_b, α_b)`.
-    pub fn wheelset(
+    /// Wheelset `i` (0 leading, 1 trailing) with own unknowns `w` (`[y, α, ω, z, ψ]`, or
+    /// `[y, α, ω, n1, n2]` in rigid contact), the bogie at `(Y_b, α_b)`, written into `out`
+    /// (about 4 kB, which a return by value copies at every level; the Jacobian's columns reuse
+    /// one). `known`: the elastic contact's patches of the same y, z and roll (the yaw moves
+    /// them longitudinally alone, `WheelPatches::with_yaw`) and their forces, whose Hertz
+    /// ellipses and Kalker coefficients are the same. On an error `out` holds nothing
+    /// meaningful.
+    pub fn wheelset_into(
         &self,
         i: usize,
         w: [f64; index::PER_WHEELSET],
         bogie: [f64; 2],
         caches: [Option<ContactCache>; 2],
-    ) -> Result<WheelsetEval, CurvingError> {
-        self.wheelset_with(i, w, bogie, caches, None)
-    }
-
-    /// [`Equations::wheelset`] with the elastic contact's patches given (`known`: those of the
-    /// same y, z and roll; the yaw moves them longitudinally alone, `WheelPatches::with_yaw`).
-    pub fn wheelset_with(
-        &self,
-        i: usize,
-        w: [f64; index::PER_WHEELSET],
-        bogie: [f64; 2],
-        mut caches: [Option<ContactCache>; 2],
-        known: Option<&[WheelPatches; 2]>,
-    ) -> Result<WheelsetEval, CurvingError> {
+        known: Option<(&[WheelPatches; 2], &WheelsetForces)>,
+        out: &mut WheelsetEval,
+    ) -> Result<(), CurvingError> {
         let p = &self.model.bogie;
         let sc = &self.scales;
         let x = if i == 0 {
@@ -184,13 +194,15 @@ impl Equations<'_> {
         };
         let kc = self.motion.curvature_per_m;
         let (y, yaw) = (w[index::LATERAL], w[index::YAW]);
-        let (forces, patches) = match &self.model.elastic {
-            Some(elastic) => {
-                let (f, p) = self.elastic_forces(i, elastic, w, known)?;
-                (f, Some(p))
+        out.caches = caches;
+        match &self.model.elastic {
+            Some(elastic) => self.elastic_forces(i, elastic, w, known, out)?,
+            None => {
+                out.forces = self.rigid_forces(i, w, &mut out.caches)?;
+                out.patches = None;
             }
-            None => (self.rigid_forces(i, w, &mut caches)?, None),
-        };
+        }
+        let forces = &out.forces;
         // Primary springs: the wheelset against its seat on the frame (eq. 11), the seat's
         // offset from the chord `x²/(2Rc)` and its yaw `x/Rc` relative to the local track.
         let dy = y + 0.5 * x * x * kc - bogie[0] - bogie[1] * x;
@@ -236,16 +248,12 @@ impl Equations<'_> {
             ROUND_OFF * contact.max(p.axle_load_n) / sc.force,
             ROUND_OFF * contact * r0 / sc.moment,
         ];
-        Ok(WheelsetEval {
-            residual,
-            caches,
-            forces,
-            patches,
-            primary_lateral_n,
-            primary_yaw_n_m,
-            floor,
-            primary_terms,
-        })
+        out.residual = residual;
+        out.primary_lateral_n = primary_lateral_n;
+        out.primary_yaw_n_m = primary_yaw_n_m;
+        out.floor = floor;
+        out.primary_terms = primary_terms;
+        Ok(())
     }
 
     /// The wheel–rail forces of wheelset `i` in elastic contact at its own unknowns `w` (the
@@ -255,8 +263,9 @@ impl Equations<'_> {
         i: usize,
         elastic: &crate::contact::elastic::ElasticProfileContact,
         w: [f64; index::PER_WHEELSET],
-        known: Option<&[WheelPatches; 2]>,
-    ) -> Result<(WheelsetForces, [WheelPatches; 2]), CurvingError> {
+        known: Option<(&[WheelPatches; 2], &WheelsetForces)>,
+        out: &mut WheelsetEval,
+    ) -> Result<(), CurvingError> {
         let (y, yaw) = (w[index::LATERAL], w[index::YAW]);
         let geometry = |source| CurvingError::Geometry {
             wheelset: i + 1,
@@ -268,42 +277,44 @@ impl Equations<'_> {
             roll_rad: w[index::ROLL],
             yaw_rad: yaw,
         };
-        let patches = match known {
-            Some([l, r]) => [l.with_yaw(1.0, yaw), r.with_yaw(-1.0, yaw)],
-            None => {
-                let mut gaps = self.gaps.borrow_mut();
-                let mut wheel = |sigma| {
-                    if self.tabulated {
-                        elastic.wheel_split(sigma, &pose, &mut gaps)
-                    } else {
-                        elastic.wheel_direct(sigma, &pose, &mut gaps)
-                    }
-                };
-                [
-                    wheel(1.0).map_err(geometry)?,
-                    wheel(-1.0).map_err(geometry)?,
-                ]
+        // Lazily: an eager `get_or_insert` builds the 2 kB of empty patches at every call.
+        #[allow(clippy::unnecessary_lazy_evaluations)]
+        let patches = out.patches.get_or_insert_with(|| [WheelPatches::NONE; 2]);
+        match known {
+            Some((known, _)) => {
+                *patches = *known;
+                patches[0].set_yaw(1.0, yaw);
+                patches[1].set_yaw(-1.0, yaw);
             }
-        };
+            None => elastic
+                .wheels_for_curving_into(
+                    &pose,
+                    self.tabulated,
+                    &mut self.gaps.borrow_mut(),
+                    patches,
+                )
+                .map_err(geometry)?,
+        }
         let state = ElasticState {
             y_m: y,
             yaw_rad: yaw,
             roll_rad: w[index::ROLL],
             spin_perturbation: w[index::SPIN],
         };
-        let forces = elastic_wheelset_forces(
+        elastic_wheelset_forces_reusing(
             [&patches[0], &patches[1]],
             &state,
             &self.motion,
             self.model.bogie.rolling_radius_m,
             &self.model.creep,
             self.model.effects,
+            known.map(|(_, forces)| forces),
+            &mut out.forces,
         )
         .map_err(|source| CurvingError::Contact {
             wheelset: i + 1,
             source,
-        })?;
-        Ok((forces, patches))
+        })
     }
 
     /// The wheel–rail forces of wheelset `i` in rigid contact at its own unknowns `w`.
@@ -350,20 +361,25 @@ impl Equations<'_> {
 }
 
 impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
-    type Eval = [WheelsetEval; 2];
+    /// Boxed: both wheelsets' evaluations are about 8 kB, which the Newton iteration's
+    /// returns and moves would copy at every residual.
+    type Eval = Box<[WheelsetEval; 2]>;
     type Error = CurvingError;
 
     fn residual(
         &self,
         u: &[f64; N_UNKNOWNS],
-    ) -> Result<([f64; N_UNKNOWNS], [WheelsetEval; 2]), CurvingError> {
+    ) -> Result<([f64; N_UNKNOWNS], Box<[WheelsetEval; 2]>), CurvingError> {
         use index::*;
         let p = &self.model.bogie;
         let sc = &self.scales;
         let x = Unknowns::from_vector(u);
         let bogie = [x.bogie_lateral_m, x.bogie_yaw_rad];
-        let w0 = self.wheelset(0, x.wheelsets[0], bogie, [None, None])?;
-        let w1 = self.wheelset(1, x.wheelsets[1], bogie, [None, None])?;
+        let mut evals = Box::new([WheelsetEval::empty(), WheelsetEval::empty()]);
+        for (i, e) in evals.iter_mut().enumerate() {
+            self.wheelset_into(i, x.wheelsets[i], bogie, [None, None], None, e)?;
+        }
+        let [w0, w1] = &*evals;
         let a = p.half_wheelbase_m;
         let kc = self.motion.curvature_per_m;
         let lat = -(w0.primary_lateral_n + w1.primary_lateral_n) + self.bogie_centrifugal_n;
@@ -386,7 +402,7 @@ impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
         };
         r[wheelset(0)..wheelset(1)].copy_from_slice(&w0.residual);
         r[wheelset(1)..N_UNKNOWNS].copy_from_slice(&w1.residual);
-        Ok((r, [w0, w1]))
+        Ok((r, evals))
     }
 
     /// Each wheelset's own block by forward differences (reusing its contact mechanics where the
@@ -394,7 +410,7 @@ impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
     fn jacobian(
         &self,
         u: &[f64; N_UNKNOWNS],
-        base: &[WheelsetEval; 2],
+        base: &Box<[WheelsetEval; 2]>,
     ) -> Result<[[f64; N_UNKNOWNS]; N_UNKNOWNS], CurvingError> {
         use index::*;
         let p = &self.model.bogie;
@@ -404,6 +420,7 @@ impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
         let x = Unknowns::from_vector(u);
         let bogie = [x.bogie_lateral_m, x.bogie_yaw_rad];
         let mut j = [[0.0; N_UNKNOWNS]; N_UNKNOWNS];
+        let mut e = WheelsetEval::empty();
         for (i, ev) in base.iter().enumerate() {
             let xi = if i == 0 { a } else { -a };
             let row0 = wheelset(i);
@@ -420,8 +437,12 @@ impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
                 let mut v = own0;
                 v[k] += h;
                 // The yaw and the spin leave the elastic contact's patches as they are.
-                let known = ev.patches.as_ref().filter(|_| k == YAW || k == SPIN);
-                let e = self.wheelset_with(i, v, bogie, ev.caches, known)?;
+                let known = ev
+                    .patches
+                    .as_ref()
+                    .filter(|_| k == YAW || k == SPIN)
+                    .map(|p| (p, &ev.forces));
+                self.wheelset_into(i, v, bogie, ev.caches, known, &mut e)?;
                 for r in 0..PER_WHEELSET {
                     j[row0 + r][row0 + k] = (e.residual[r] - ev.residual[r]) / h;
                 }
@@ -468,7 +489,7 @@ impl NewtonSystem<N_UNKNOWNS> for Equations<'_> {
 
     /// Each row's round-off: the wheelsets' from their terms, the bogie's from the primary
     /// springs' (and the secondary yaw spring's) largest terms.
-    fn floor(&self, at: &[WheelsetEval; 2]) -> [f64; N_UNKNOWNS] {
+    fn floor(&self, at: &Box<[WheelsetEval; 2]>) -> [f64; N_UNKNOWNS] {
         use index::*;
         let p = &self.model.bogie;
         let sc = &self.scales;

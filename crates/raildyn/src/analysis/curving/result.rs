@@ -195,7 +195,7 @@ pub struct CurvingResult {
 /// from, `a_q`, the curve and its sense (`sign` +1 left-hand, −1 right-hand).
 pub(super) struct Solved<'a> {
     pub u: [f64; N_UNKNOWNS],
-    pub evals: [WheelsetEval; 2],
+    pub evals: Box<[WheelsetEval; 2]>,
     pub newton: NewtonStats,
     pub y0: Option<f64>,
     pub delta_r: f64,

@@ -1,0 +1,153 @@
+//! The dry test of the elastic contact's strips (`contact::elastic_strips`, docs/model.md
+//! §12.2): which stretches of a wheel's strip points may touch the rail at a pose, so that the
+//! others are not evaluated.
+//!
+//! The points are grouped in blocks of [`BLOCK`], each block in sub-blocks of [`SUB`]. A group
+//! is dry where the lowest corner of its points' extent (lateral, height) in track axes lies
+//! above the highest rail in the bins of [`RAIL_BIN_M`] under that extent: a lower bound of the
+//! gap at each of its points. A block that may be wet is tested again by its sub-blocks; a wet
+//! range holds the sub-blocks that may be wet and the dry point on either side, so that the
+//! cubic of every interval reaching a wet point is built from evaluated points.
+
+use super::elastic_strips::WheelPose;
+use crate::profile::Profile;
+
+/// Points per block of the dry test.
+const BLOCK: usize = 16;
+
+/// Points per sub-block: a block that may be wet is tested again in parts of this many points.
+/// 2, 4 and 8 tried on cold curving solves on S1002/60E1 at 1:40 (250 m / 2 000 m): 2.15 /
+/// 1.55, 2.14 / 1.51 and 2.24 / 1.56 M instructions (2026-12-18; 2.30 / 1.67 M with blocks
+/// alone).
+const SUB: usize = 4;
+
+/// Width of the rail's bins for the dry test (the highest rail in each), m.
+const RAIL_BIN_M: f64 = 5e-4;
+
+/// The extents of one wheel's blocks and sub-blocks, and the rail's bins.
+#[derive(Debug, Clone)]
+pub(super) struct DryTest {
+    /// Per block: lateral min, max, `z_w − r0` min, max.
+    blocks: Vec<[f64; 4]>,
+    /// The same per sub-block (a block holds `BLOCK / SUB` of them).
+    subblocks: Vec<[f64; 4]>,
+    /// The rail's local u of bin 0, and the highest rail height in each bin (with a margin
+    /// for the spline between its samples), m.
+    rail_u0: f64,
+    rail_max: Vec<f64>,
+    /// Number of points.
+    n: usize,
+}
+
+/// The extent (lateral min, max, `z_w − r0` min, max) of each group of `size` points.
+fn extents(points: &[[f64; 3]], size: usize) -> Vec<[f64; 4]> {
+    let empty = [
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    points
+        .chunks(size)
+        .map(|c| {
+            c.iter().fold(empty, |m, p| {
+                [
+                    m[0].min(p[0]),
+                    m[1].max(p[0]),
+                    m[2].min(p[1]),
+                    m[3].max(p[1]),
+                ]
+            })
+        })
+        .collect()
+}
+
+impl DryTest {
+    /// The test for the wheel's points `[e_w + S, z_w − r0, dz_w/dS]` over `rail`.
+    pub(super) fn new(points: &[[f64; 3]], rail: &Profile) -> Self {
+        let (u_lo, u_hi) = rail.range();
+        let bins = ((u_hi - u_lo) / RAIL_BIN_M).ceil().max(1.0) as usize;
+        let rail_max = (0..bins)
+            .map(|j| {
+                let lo = u_lo + j as f64 * RAIL_BIN_M;
+                (0..=32)
+                    .filter_map(|i| rail.height((lo + i as f64 * RAIL_BIN_M / 32.0).min(u_hi)))
+                    .fold(f64::NEG_INFINITY, f64::max)
+                    + 1e-8
+            })
+            .collect();
+        Self {
+            blocks: extents(points, BLOCK),
+            subblocks: extents(points, SUB),
+            rail_u0: u_lo,
+            rail_max,
+            n: points.len(),
+        }
+    }
+
+    /// Whether the points of extent `bx` may be wet at the pose: the lowest of its corners
+    /// against the highest rail in the bins under them.
+    #[inline]
+    fn maybe_wet(&self, pose: &WheelPose, ws_r_ref: f64, bx: &[f64; 4]) -> bool {
+        let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
+        let bins = self.rail_max.len();
+        let mut u_min = f64::INFINITY;
+        let mut u_max = f64::NEG_INFINITY;
+        let mut zt_min = f64::INFINITY;
+        for lat in [bx[0], bx[1]] {
+            for bz in [bx[2], bx[3]] {
+                let u = pose.base + lat * cp - sigma * bz * sp;
+                let zt = sigma * lat * sp + bz * cp;
+                u_min = u_min.min(u);
+                u_max = u_max.max(u);
+                zt_min = zt_min.min(zt);
+            }
+        }
+        // The bins' positions; `as` truncates (and takes a negative to 0), the floor where
+        // they are not negative, without a call to `floor` on a target without SSE4.1.
+        let x0 = (u_min - self.rail_u0) / RAIL_BIN_M;
+        let x1 = (u_max - self.rail_u0) / RAIL_BIN_M;
+        if x1 < 0.0 || x0 >= bins as f64 {
+            return false;
+        }
+        let (j0, j1) = (x0 as usize, (x1 as usize).min(bins - 1));
+        let top = self.rail_max[j0..=j1]
+            .iter()
+            .fold(f64::NEG_INFINITY, |m, &v| m.max(v));
+        zt_min - (top - ws_r_ref) + pose.height < 0.0
+    }
+
+    /// The sub-blocks that may be wet (in blocks that may be), as point ranges (inclusive,
+    /// with the dry point on either side), into `out`.
+    pub(super) fn wet_ranges(
+        &self,
+        pose: &WheelPose,
+        ws_r_ref: f64,
+        out: &mut Vec<(usize, usize)>,
+    ) {
+        out.clear();
+        let n = self.n;
+        let per = BLOCK / SUB;
+        let mut open: Option<usize> = None;
+        for (b, bx) in self.blocks.iter().enumerate() {
+            let block_wet = self.maybe_wet(pose, ws_r_ref, bx);
+            let first = b * per;
+            let last = (first + per).min(self.subblocks.len());
+            for (sb, sx) in self.subblocks[first..last].iter().enumerate() {
+                let sb = first + sb;
+                let wet = block_wet && self.maybe_wet(pose, ws_r_ref, sx);
+                match (wet, open) {
+                    (true, None) => open = Some(sb),
+                    (false, Some(s0)) => {
+                        out.push(((s0 * SUB).saturating_sub(1), (sb * SUB).min(n - 1)));
+                        open = None;
+                    }
+                    _ => {}
+                }
+            }
+        }
+        if let Some(s0) = open {
+            out.push(((s0 * SUB).saturating_sub(1), n - 1));
+        }
+    }
+}
