@@ -24,6 +24,10 @@ const SUB: usize = 4;
 /// Width of the rail's bins for the dry test (the highest rail in each), m.
 const RAIL_BIN_M: f64 = 5e-4;
 
+/// Its inverse, 1/m (a product instead of a division per test; the bins' margin covers the
+/// rounding at their edges).
+const PER_BIN_M: f64 = 1.0 / RAIL_BIN_M;
+
 /// The extents of one wheel's blocks and sub-blocks, and the rail's bins.
 #[derive(Debug, Clone)]
 pub(super) struct DryTest {
@@ -91,22 +95,26 @@ impl DryTest {
     fn maybe_wet(&self, pose: &WheelPose, ws_r_ref: f64, bx: &[f64; 4]) -> bool {
         let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
         let bins = self.rail_max.len();
-        let mut u_min = f64::INFINITY;
-        let mut u_max = f64::NEG_INFINITY;
-        let mut zt_min = f64::INFINITY;
-        for lat in [bx[0], bx[1]] {
-            for bz in [bx[2], bx[3]] {
-                let u = pose.base + lat * cp - sigma * bz * sp;
-                let zt = sigma * lat * sp + bz * cp;
-                u_min = u_min.min(u);
-                u_max = u_max.max(u);
-                zt_min = zt_min.min(zt);
+        // u = base + lat·cos ψ − σ·bz·sin ψ and zt = σ·lat·sin ψ + bz·cos ψ are linear in the
+        // corner: each extreme lies at the corner the coefficients' signs pick.
+        let pick = |coefficient: f64, lo: f64, hi: f64| {
+            if coefficient >= 0.0 {
+                (lo, hi)
+            } else {
+                (hi, lo)
             }
-        }
+        };
+        let (lat_lo, lat_hi) = pick(cp, bx[0], bx[1]);
+        let (bz_lo, bz_hi) = pick(-sigma * sp, bx[2], bx[3]);
+        let u_min = pose.base + lat_lo * cp - sigma * bz_lo * sp;
+        let u_max = pose.base + lat_hi * cp - sigma * bz_hi * sp;
+        let lat_z = pick(sigma * sp, bx[0], bx[1]).0;
+        let bz_z = pick(cp, bx[2], bx[3]).0;
+        let zt_min = sigma * lat_z * sp + bz_z * cp;
         // The bins' positions; `as` truncates (and takes a negative to 0), the floor where
         // they are not negative, without a call to `floor` on a target without SSE4.1.
-        let x0 = (u_min - self.rail_u0) / RAIL_BIN_M;
-        let x1 = (u_max - self.rail_u0) / RAIL_BIN_M;
+        let x0 = (u_min - self.rail_u0) * PER_BIN_M;
+        let x1 = (u_max - self.rail_u0) * PER_BIN_M;
         if x1 < 0.0 || x0 >= bins as f64 {
             return false;
         }

@@ -75,7 +75,7 @@ pub fn elastic_wheelset_forces_into(
     effects: Effects,
     out: &mut WheelsetForces,
 ) -> Result<(), WheelsetError> {
-    elastic_wheelset_forces_reusing(
+    forces::<false>(
         patches,
         state,
         motion,
@@ -93,6 +93,32 @@ pub fn elastic_wheelset_forces_into(
 /// computing them again.
 #[allow(clippy::too_many_arguments)]
 pub fn elastic_wheelset_forces_reusing(
+    patches: [&WheelPatches; 2],
+    state: &ElasticState,
+    motion: &Motion,
+    rolling_radius_m: f64,
+    creep: &CreepModel,
+    effects: Effects,
+    reuse: Option<&WheelsetForces>,
+    out: &mut WheelsetForces,
+) -> Result<(), WheelsetError> {
+    forces::<true>(
+        patches,
+        state,
+        motion,
+        rolling_radius_m,
+        creep,
+        effects,
+        reuse,
+        out,
+    )
+}
+
+/// The two functions above; `REUSE` false compiles the time integrator's path without the
+/// reuse (0.6 % of the free wheelset's run by BDF when the two shared one body).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn forces<const REUSE: bool>(
     patches: [&WheelPatches; 2],
     state: &ElasticState,
     motion: &Motion,
@@ -134,9 +160,13 @@ pub fn elastic_wheelset_forces_reusing(
         };
         out.clear();
         for (i, p) in patches[j].iter().enumerate() {
-            let cache = reuse
-                .and_then(|f| f.wheels[j].iter().nth(i))
-                .and_then(|r| ContactCache::of_result(r, p.normal_force_n));
+            let cache = if REUSE {
+                reuse
+                    .and_then(|f| f.wheels[j].iter().nth(i))
+                    .and_then(|r| ContactCache::of_result(r, p.normal_force_n))
+            } else {
+                None
+            };
             out.push(at(p, cache)?);
         }
         // A partly cut pair: the forces blended toward those of their union.
