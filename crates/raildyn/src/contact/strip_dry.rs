@@ -140,10 +140,17 @@ impl DryTest {
         for (b, bx) in self.blocks.iter().enumerate() {
             let block_wet = self.maybe_wet(pose, ws_r_ref, bx);
             let first = b * per;
+            if !block_wet {
+                // Dry throughout: a wet run open before it ends at its first sub-block.
+                if let Some(s0) = open.take() {
+                    out.push(((s0 * SUB).saturating_sub(1), (first * SUB).min(n - 1)));
+                }
+                continue;
+            }
             let last = (first + per).min(self.subblocks.len());
             for (sb, sx) in self.subblocks[first..last].iter().enumerate() {
                 let sb = first + sb;
-                let wet = block_wet && self.maybe_wet(pose, ws_r_ref, sx);
+                let wet = self.maybe_wet(pose, ws_r_ref, sx);
                 match (wet, open) {
                     (true, None) => open = Some(sb),
                     (false, Some(s0)) => {
