@@ -133,6 +133,12 @@ impl WheelStrips {
         self.s[k + 1] - self.s[k]
     }
 
+    /// The dry test (for its own tests).
+    #[cfg(test)]
+    pub(super) fn dry(&self) -> &DryTest {
+        &self.dry
+    }
+
     /// The interval holding S (the first or the last where S lies beyond the points).
     pub(super) fn interval_at(&self, s: f64) -> usize {
         self.s
@@ -517,5 +523,54 @@ impl WheelStrips {
         {
             segments.push(seg);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::elastic::tests_support::s1002_on_60e1_1_40;
+
+    /// An interval `walk` skips as dry (`dry_whole`) is one the full path finds dry: a single
+    /// part whose `wet_part` is `None` (S1002/60E1 at 1:40, the left wheel at lateral shifts
+    /// −10…10 mm on the rigid contact, sunk 0.1 mm).
+    #[test]
+    fn an_interval_skipped_as_dry_is_dry() {
+        let e = s1002_on_60e1_1_40();
+        let ws = e.wheelset();
+        let strips = WheelStrips::new(ws, 1.0);
+        let mut skipped = 0;
+        for shift_mm in (-10..=10).map(f64::from) {
+            let row = ws.row(shift_mm * 1e-3).unwrap();
+            let (sin_roll, cos_roll) = row.roll_rad.sin_cos();
+            let pose = WheelPose {
+                sigma: 1.0,
+                base: shift_mm * 1e-3 - ws.side(1.0).y_rail,
+                sin_roll,
+                cos_roll,
+                height: row.centre_height_m - 1e-4,
+                reduction: 1.0,
+            };
+            let pts: Vec<_> = (0..strips.len())
+                .map(|k| strips.point(ws, &pose, k))
+                .collect();
+            for k in 0..strips.len() - 1 {
+                let (p0, p1) = (&pts[k], &pts[k + 1]);
+                if p0.h.is_nan() || p1.h.is_nan() || !strips.dry_whole(k, p0, p1) {
+                    continue;
+                }
+                skipped += 1;
+                let mut parts = 0;
+                strips
+                    .parts(ws, &pose, k, p0, p1, |a, b, si, w| {
+                        parts += 1;
+                        let iv = Interval::new(a, b, w);
+                        assert!(strips.wet_part(ws, &pose, &iv, si).is_none(), "{k}");
+                    })
+                    .unwrap();
+                assert_eq!(parts, 1, "{k}");
+            }
+        }
+        assert!(skipped > 1000, "{skipped}");
     }
 }

@@ -166,3 +166,56 @@ impl DryTest {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::contact::elastic::tests_support::s1002_on_60e1_1_40;
+    use crate::contact::elastic_strips::{WheelPose, WheelStrips};
+
+    /// The dry test is a bound, not an estimate: over S1002/60E1 at 1:40 (both wheels, lateral
+    /// shifts −10…10 mm, the rigid contact's roll ±4 mrad, the wheel sunk 0–0.3 mm below the
+    /// rigid contact) every point whose interpenetration is positive lies in a range it keeps;
+    /// and it keeps fewer than a third of the points.
+    #[test]
+    fn the_dry_test_never_drops_a_wet_point() {
+        let e = s1002_on_60e1_1_40();
+        let ws = e.wheelset();
+        let (mut kept, mut all, mut wet) = (0usize, 0usize, 0usize);
+        let mut ranges = Vec::new();
+        for sigma in [1.0, -1.0] {
+            let strips = WheelStrips::new(ws, sigma);
+            let side = ws.side(sigma);
+            for shift_mm in (-20..=20).map(|i| f64::from(i) * 0.5) {
+                let y = shift_mm * 1e-3;
+                let row = ws.row(y).unwrap();
+                for (droll, sink) in [(0.0, 0.0), (4e-3, 1e-4), (-4e-3, 1e-4), (0.0, 3e-4)] {
+                    let (sin_roll, cos_roll) = (row.roll_rad + droll).sin_cos();
+                    let pose = WheelPose {
+                        sigma,
+                        base: sigma * y - side.y_rail,
+                        sin_roll,
+                        cos_roll,
+                        height: row.centre_height_m - sink,
+                        reduction: 1.0,
+                    };
+                    strips.dry().wet_ranges(&pose, ws.r_ref, &mut ranges);
+                    for k in 0..strips.len() {
+                        if strips.point(ws, &pose, k).h > 0.0 {
+                            wet += 1;
+                            assert!(
+                                ranges.iter().any(|&(k0, k1)| k0 <= k && k <= k1),
+                                "wheel {sigma}, y {shift_mm} mm, roll {droll}, sink {sink}: \
+                                 point {k} (S {:.2} mm) is wet and dropped",
+                                strips.s(k) * 1e3
+                            );
+                        }
+                    }
+                    kept += ranges.iter().map(|&(k0, k1)| k1 - k0 + 1).sum::<usize>();
+                    all += strips.len();
+                }
+            }
+        }
+        assert!(wet > 1000, "{wet} wet points");
+        assert!(3 * kept < all, "{kept} of {all} points kept");
+    }
+}
