@@ -192,10 +192,7 @@ impl ElasticProfileContact {
         scratch: &mut ElasticScratch,
         out: &mut [WheelPatches; 2],
     ) -> Result<(), ContactError> {
-        let roll = pose.roll_rad.sin_cos();
-        let [left, right] = out;
-        self.wheel_by(1.0, pose, widening_m, scratch, (Route::Table, roll), left)?;
-        self.wheel_by(-1.0, pose, widening_m, scratch, (Route::Table, roll), right)
+        self.wheels_by(pose, widening_m, Route::Table, scratch, out)
     }
 
     /// [`ElasticProfileContact::wheel`] by the direct strip search, whether or not the contact
@@ -209,23 +206,13 @@ impl ElasticProfileContact {
         self.wheel_routed(sigma, pose, scratch, Route::Direct)
     }
 
-    /// [`ElasticProfileContact::wheel`] with the table's failing cells split down to
-    /// [`MAX_SPLITS`] halvings instead of one where the table has them (steady curving's first
-    /// stage): more poses from the table, with steps of its error between the parts that a
-    /// time integrator's balance does not take (docs/model.md §12.9).
-    pub fn wheel_split(
-        &self,
-        sigma: f64,
-        pose: &WheelsetPose,
-        scratch: &mut ElasticScratch,
-    ) -> Result<WheelPatches, ContactError> {
-        self.wheel_routed(sigma, pose, scratch, Route::Split)
-    }
-
-    /// Both wheels' patches (left, right) at `pose` into `out`: as
-    /// [`ElasticProfileContact::wheel_split`] gives each where `split`, else as
-    /// [`ElasticProfileContact::wheel_direct`] does (steady curving's two stages; the roll's
-    /// sine and cosine taken once). On an error `out` holds no meaningful patches.
+    /// Both wheels' patches (left, right) at `pose` into `out` for steady curving's two
+    /// stages. With `split`, from the table with its failing cells split down to
+    /// [`MAX_SPLITS`] halvings instead of one (the first stage: more poses from the table, with
+    /// steps of its error between the parts that a time integrator's balance does not take;
+    /// docs/model.md §12.9); else by the direct strip search, as
+    /// [`ElasticProfileContact::wheel_direct`] gives each. On an error `out` holds no
+    /// meaningful patches.
     pub fn wheels_for_curving_into(
         &self,
         pose: &WheelsetPose,
@@ -234,10 +221,23 @@ impl ElasticProfileContact {
         out: &mut [WheelPatches; 2],
     ) -> Result<(), ContactError> {
         let route = if split { Route::Split } else { Route::Direct };
+        self.wheels_by(pose, 0.0, route, scratch, out)
+    }
+
+    /// Both wheels' patches (left, right) at `pose` into `out` by `route`, the roll's sine and
+    /// cosine taken once.
+    fn wheels_by(
+        &self,
+        pose: &WheelsetPose,
+        widening_m: f64,
+        route: Route,
+        scratch: &mut ElasticScratch,
+        out: &mut [WheelPatches; 2],
+    ) -> Result<(), ContactError> {
         let roll = pose.roll_rad.sin_cos();
         let [left, right] = out;
-        self.wheel_by(1.0, pose, 0.0, scratch, (route, roll), left)?;
-        self.wheel_by(-1.0, pose, 0.0, scratch, (route, roll), right)
+        self.wheel_by(1.0, pose, widening_m, scratch, (route, roll), left)?;
+        self.wheel_by(-1.0, pose, widening_m, scratch, (route, roll), right)
     }
 
     /// Wheel `sigma`'s patches at `pose` on the nominal gauge, by `route`, returned.

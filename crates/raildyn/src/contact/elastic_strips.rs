@@ -526,6 +526,28 @@ impl WheelStrips {
     }
 }
 
+/// Wheel `sigma`'s pose at lateral shift `y_m` on the rigid contact's roll plus `droll_rad`,
+/// sunk `sink_m` below the rigid contact's height (for tests).
+#[cfg(test)]
+pub(super) fn pose_on_rigid(
+    ws: &ProfileWheelset,
+    sigma: f64,
+    y_m: f64,
+    droll_rad: f64,
+    sink_m: f64,
+) -> WheelPose {
+    let row = ws.row(y_m).unwrap();
+    let (sin_roll, cos_roll) = (row.roll_rad + droll_rad).sin_cos();
+    WheelPose {
+        sigma,
+        base: sigma * y_m - ws.side(sigma).y_rail,
+        sin_roll,
+        cos_roll,
+        height: row.centre_height_m - sink_m,
+        reduction: 1.0,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -541,16 +563,7 @@ mod tests {
         let strips = WheelStrips::new(ws, 1.0);
         let mut skipped = 0;
         for shift_mm in (-10..=10).map(f64::from) {
-            let row = ws.row(shift_mm * 1e-3).unwrap();
-            let (sin_roll, cos_roll) = row.roll_rad.sin_cos();
-            let pose = WheelPose {
-                sigma: 1.0,
-                base: shift_mm * 1e-3 - ws.side(1.0).y_rail,
-                sin_roll,
-                cos_roll,
-                height: row.centre_height_m - 1e-4,
-                reduction: 1.0,
-            };
+            let pose = pose_on_rigid(ws, 1.0, shift_mm * 1e-3, 0.0, 1e-4);
             let pts: Vec<_> = (0..strips.len())
                 .map(|k| strips.point(ws, &pose, k))
                 .collect();

@@ -170,7 +170,7 @@ impl DryTest {
 #[cfg(test)]
 mod tests {
     use crate::contact::elastic::tests_support::s1002_on_60e1_1_40;
-    use crate::contact::elastic_strips::{WheelPose, WheelStrips};
+    use crate::contact::elastic_strips::{WheelStrips, pose_on_rigid};
 
     /// The dry test is a bound, not an estimate: over S1002/60E1 at 1:40 (both wheels, lateral
     /// shifts −10…10 mm, the rigid contact's roll ±4 mrad, the wheel sunk 0–0.3 mm below the
@@ -184,20 +184,9 @@ mod tests {
         let mut ranges = Vec::new();
         for sigma in [1.0, -1.0] {
             let strips = WheelStrips::new(ws, sigma);
-            let side = ws.side(sigma);
             for shift_mm in (-20..=20).map(|i| f64::from(i) * 0.5) {
-                let y = shift_mm * 1e-3;
-                let row = ws.row(y).unwrap();
                 for (droll, sink) in [(0.0, 0.0), (4e-3, 1e-4), (-4e-3, 1e-4), (0.0, 3e-4)] {
-                    let (sin_roll, cos_roll) = (row.roll_rad + droll).sin_cos();
-                    let pose = WheelPose {
-                        sigma,
-                        base: sigma * y - side.y_rail,
-                        sin_roll,
-                        cos_roll,
-                        height: row.centre_height_m - sink,
-                        reduction: 1.0,
-                    };
+                    let pose = pose_on_rigid(ws, sigma, shift_mm * 1e-3, droll, sink);
                     strips.dry().wet_ranges(&pose, ws.r_ref, &mut ranges);
                     for k in 0..strips.len() {
                         if strips.point(ws, &pose, k).h > 0.0 {

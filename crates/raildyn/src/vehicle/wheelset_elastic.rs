@@ -75,7 +75,7 @@ pub fn elastic_wheelset_forces_into(
     effects: Effects,
     out: &mut WheelsetForces,
 ) -> Result<(), WheelsetError> {
-    forces::<false>(
+    elastic_wheelset_forces_reusing(
         patches,
         state,
         motion,
@@ -90,35 +90,12 @@ pub fn elastic_wheelset_forces_into(
 /// [`elastic_wheelset_forces_into`] reusing the Hertz ellipse and Kalker's coefficients of
 /// `reuse` (forces of the same patches at another yaw or spin: a Jacobian's column) where a
 /// patch's curvatures and load are those of the result at its place: the same numbers without
-/// computing them again.
-#[allow(clippy::too_many_arguments)]
-pub fn elastic_wheelset_forces_reusing(
-    patches: [&WheelPatches; 2],
-    state: &ElasticState,
-    motion: &Motion,
-    rolling_radius_m: f64,
-    creep: &CreepModel,
-    effects: Effects,
-    reuse: Option<&WheelsetForces>,
-    out: &mut WheelsetForces,
-) -> Result<(), WheelsetError> {
-    forces::<true>(
-        patches,
-        state,
-        motion,
-        rolling_radius_m,
-        creep,
-        effects,
-        reuse,
-        out,
-    )
-}
-
-/// The two functions above; `REUSE` false compiles the time integrator's path without the
-/// reuse (0.6 % of the free wheelset's run by BDF when the two shared one body).
+/// computing them again. Inlined into each caller: where `reuse` is `None`, as in
+/// [`elastic_wheelset_forces_into`] (the time integrator's path), the reuse compiles away (the
+/// free wheelset's run by BDF took 0.6 % more when the two shared one body).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn forces<const REUSE: bool>(
+pub fn elastic_wheelset_forces_reusing(
     patches: [&WheelPatches; 2],
     state: &ElasticState,
     motion: &Motion,
@@ -160,13 +137,9 @@ fn forces<const REUSE: bool>(
         };
         out.clear();
         for (i, p) in patches[j].iter().enumerate() {
-            let cache = if REUSE {
-                reuse
-                    .and_then(|f| f.wheels[j].iter().nth(i))
-                    .and_then(|r| ContactCache::of_result(r, p.normal_force_n))
-            } else {
-                None
-            };
+            let cache = reuse
+                .and_then(|f| f.wheels[j].iter().nth(i))
+                .and_then(|r| ContactCache::of_result(r, p.normal_force_n));
             out.push(at(p, cache)?);
         }
         // A partly cut pair: the forces blended toward those of their union.
