@@ -338,3 +338,92 @@ fn issue_40_nadal_at_the_flank_angle_flags_the_wheels_above_it() {
         );
     }
 }
+
+/// Cold solves (no warm start) of every radius from 100 to 5,000 m at `step_m` steps at 12 m/s
+/// uncanted, at 1:20, 1:40 and 1:∞, with each creep law, in a left-hand curve and its mirror
+/// image: the list of failures (issue 40 item 5: 891 m at 1:40 with the linear law stalled on a
+/// step of the patches while 890 and 892 m converged; issue 39 item 9: the two hands converged
+/// differently) and of mirror images more than 1e-9 m or 1e-9 rad apart.
+fn cold_sweep_failures(step_m: usize, laws: &[&str]) -> Vec<String> {
+    let one = |law: &str, inc: &str| {
+        let mut sets = case(inc, 100.0);
+        sets.push(format!("creep.law={law}"));
+        sets.push("operation.speed_m_s=12".into());
+        let c = config(&sets);
+        let m = common::bogie(&c);
+        let base = raildyn::model::curve_case(&c);
+        let mut failures = Vec::new();
+        for rc in (100..=5000).step_by(step_m) {
+            let run = |radius_m: f64| {
+                let case = raildyn::analysis::curving::CurveCase { radius_m, ..base };
+                solve(&m, &case, None)
+            };
+            match (run(rc as f64), run(-(rc as f64))) {
+                (Ok(left), Ok(right)) => {
+                    let apart = left
+                        .wheelsets
+                        .iter()
+                        .zip(&right.wheelsets)
+                        .map(|(l, r)| {
+                            (l.lateral_m + r.lateral_m)
+                                .abs()
+                                .max((l.yaw_rad + r.yaw_rad).abs())
+                        })
+                        .fold(0.0f64, f64::max);
+                    if apart > 1e-9 {
+                        failures.push(format!("{law} {inc} {rc} m: mirror images {apart:e} apart"));
+                    }
+                }
+                (l, r) => {
+                    for (hand, e) in [("left", l.err()), ("right", r.err())] {
+                        if let Some(e) = e {
+                            failures.push(format!("{law} {inc} {rc} m {hand}-hand: {e}"));
+                        }
+                    }
+                }
+            }
+        }
+        failures
+    };
+    // One thread per law (the machine's cores share them).
+    std::thread::scope(|s| {
+        let runs: Vec<_> = laws
+            .iter()
+            .map(|&law| {
+                s.spawn(move || {
+                    ["1:20", "1:40", "1:inf"]
+                        .iter()
+                        .flat_map(|inc| one(law, inc))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        runs.into_iter()
+            .flat_map(|r| {
+                r.join()
+                    .unwrap_or_else(|_| vec!["a sweep thread panicked".into()])
+            })
+            .collect()
+    })
+}
+
+const LAWS: [&str; 4] = ["linear", "polach", "shen-hedrick-elkins", "fastsim"];
+
+#[test]
+fn every_radius_converges_from_a_cold_start_with_every_law() {
+    // Every 7th metre in the suite; the whole sweep at 1 m (117,624 solves) is the ignored test
+    // below, which .ci/run runs.
+    let failures = cold_sweep_failures(7, &LAWS);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+#[ignore = "117,624 cold solves: run by .ci/run"]
+fn every_radius_at_1_m_converges_from_a_cold_start_with_every_law() {
+    let failures = cold_sweep_failures(1, &LAWS);
+    assert!(
+        failures.is_empty(),
+        "{} failures: {failures:#?}",
+        failures.len()
+    );
+}

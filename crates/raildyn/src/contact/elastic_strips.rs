@@ -24,6 +24,7 @@
 
 use super::elastic_interval::Interval;
 pub(super) use super::elastic_interval::{Integrals, Piece};
+use super::elastic_valleys::valley_weight;
 use super::profile_wheelset::ProfileWheelset;
 use super::strip_dry::DryTest;
 use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
@@ -299,11 +300,11 @@ impl WheelStrips {
             self.walk(ws, pose, stiffness, &points[..], k0, k1, segments)?;
         }
         // Segments into pieces: a valley's cut weight from its depth below the shallower of
-        // its peaks; weight 0 joins the two. An empty segment (a valley at the edge of a wet
-        // stretch) joins its neighbour.
+        // the peaks it separates (`elastic_valleys`); weight 0 joins the two. An empty segment
+        // (a valley at the edge of a wet stretch) joins its neighbour.
         pieces.clear();
         cuts.clear();
-        for &(seg, valley) in segments.iter() {
+        for (j, &(seg, valley)) in segments.iter().enumerate() {
             let Some(prev) = pieces.last_mut() else {
                 pieces.push(seg);
                 continue;
@@ -313,7 +314,7 @@ impl WheelStrips {
                     let w = if prev.int.load <= 0.0 || seg.int.load <= 0.0 {
                         0.0
                     } else {
-                        cut_weight(hv, prev.peak.min(seg.peak))
+                        valley_weight(segments, j, hv)
                     };
                     if w == 0.0 {
                         *prev = prev.merged(&seg);
@@ -486,33 +487,37 @@ impl WheelStrips {
         let (p0, p1, w) = (iv.p0, iv.p1, iv.w);
         let iv = Interval { c, a, b, ..iv };
         let seg = open.get_or_insert((Piece::empty(si + ta * w), None));
-        // The peaks and the first valley inside the wet part.
-        let mut cut_at = None;
+        // The first valley inside the wet part, and the peaks before and after it (the ends'
+        // values among them): a peak beyond the valley is the next segment's.
         let (crit, nc) = iv.criticals();
-        for &(t, peak) in &crit[..nc] {
-            if t > ta && t < tb {
-                let v = iv.h(t);
-                if peak {
-                    seg.0.peak = seg.0.peak.max(v);
-                } else if cut_at.is_none() {
-                    cut_at = Some((t, v));
-                }
+        let inside = || crit[..nc].iter().filter(|&&(t, _)| t > ta && t < tb);
+        let cut_at = inside()
+            .find(|&&(_, peak)| !peak)
+            .map(|&(t, _)| (t, iv.h(t)));
+        let mut before = if wet(p0) { p0.h } else { 0.0 };
+        let mut after = if wet(p1) { p1.h } else { 0.0 };
+        for &(t, _) in inside().filter(|&&(_, peak)| peak) {
+            match cut_at {
+                Some((tv, _)) if t > tv => after = after.max(iv.h(t)),
+                _ => before = before.max(iv.h(t)),
             }
         }
-        seg.0.peak = seg.0.peak.max(if wet(p0) { p0.h } else { 0.0 });
-        seg.0.peak = seg.0.peak.max(if wet(p1) { p1.h } else { 0.0 });
         match cut_at {
             Some((tv, hv)) => {
+                seg.0.peak = seg.0.peak.max(before);
                 iv.integrate(ta, tv, si, &mut seg.0.int);
                 seg.0.to = si + tv * w;
                 let done = *seg;
                 segments.push(done);
                 let mut next = (Piece::empty(si + tv * w), Some(hv));
-                next.0.peak = if wet(p1) { p1.h } else { 0.0 };
+                next.0.peak = after;
                 iv.integrate(tv, tb, si, &mut next.0.int);
                 *open = Some(next);
             }
-            None => iv.integrate(ta, tb, si, &mut seg.0.int),
+            None => {
+                seg.0.peak = seg.0.peak.max(before).max(after);
+                iv.integrate(ta, tb, si, &mut seg.0.int);
+            }
         }
         if let Some(seg) = open.as_mut() {
             seg.0.to = si + tb * w;

@@ -17,6 +17,7 @@ mod elastic_interval;
 mod elastic_patches;
 mod elastic_strips;
 mod elastic_table;
+mod elastic_valleys;
 pub mod flange;
 mod profile_gap;
 mod profile_roll;

@@ -178,6 +178,54 @@ pub fn solve(
 ) -> Result<CurvingResult, CurvingError> {
     // A state of the other kind of contact does not start this one.
     let warm = warm.filter(|s| s.elastic == model.elastic.is_some());
+    // A right-hand curve solved cold starts from the mirror image of the left-hand one's
+    // solution, which on the symmetric wheelsets steady curving has is its solution (Newton
+    // takes no step): both hands give one equilibrium where there are several (S1002/60E1 at
+    // 1:∞, 158 m, 12 m/s, the linear law 4.7 times beyond friction: two, 1.7e-5 rad of leading
+    // yaw apart, and the two hands' cold starts found one each). Where the left-hand solve
+    // fails, the right-hand one is tried on its own.
+    if warm.is_none() && case.radius_m < 0.0 {
+        let left = CurveCase {
+            radius_m: -case.radius_m,
+            ..*case
+        };
+        if let Ok(l) = solve_by_hand(model, &left, None)
+            && let Ok(r) = solve_direct(model, case, Some(&mirrored(&l.state)))
+        {
+            return Ok(r);
+        }
+    }
+    solve_by_hand(model, case, warm)
+}
+
+/// A state mirrored about the track's centre line: lateral shifts, yaws and rolls change sign,
+/// the spins and heights stay, the rigid contact's normal forces change wheels.
+fn mirrored(state: &CurvingState) -> CurvingState {
+    let mut u = state.u;
+    u[index::BOGIE_LATERAL] = -u[index::BOGIE_LATERAL];
+    u[index::BOGIE_YAW] = -u[index::BOGIE_YAW];
+    for w in 0..2 {
+        let s = index::wheelset(w);
+        u[s + index::LATERAL] = -u[s + index::LATERAL];
+        u[s + index::YAW] = -u[s + index::YAW];
+        if state.elastic {
+            u[s + index::ROLL] = -u[s + index::ROLL];
+        } else {
+            u.swap(s + index::NORMAL_LEFT, s + index::NORMAL_RIGHT);
+        }
+    }
+    CurvingState {
+        u,
+        elastic: state.elastic,
+    }
+}
+
+/// [`solve`] of one hand: the direct solve, and where it fails the continuations.
+fn solve_by_hand(
+    model: &BogieModel,
+    case: &CurveCase,
+    warm: Option<&CurvingState>,
+) -> Result<CurvingResult, CurvingError> {
     let direct = solve_direct(model, case, warm);
     let retry = matches!(
         &direct,
