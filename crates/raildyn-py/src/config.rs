@@ -178,10 +178,7 @@ impl PyConfig {
                 .unwrap_or_default(),
             c.track.rail_inclination_rad.rad(),
             c.wheelset.load_kg,
-            Param::CreepLaw
-                .get(c)
-                .and_then(|v| v.as_str().map(str::to_string))
-                .unwrap_or_default(),
+            c.creep_law().as_str(),
         )
     }
 

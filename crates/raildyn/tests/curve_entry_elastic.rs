@@ -28,7 +28,7 @@ fn assert_settles_on(radius: f64, widening: f64, table: bool) {
     let mut c = Config::default();
     c.contact.model = ContactModel::Profiles;
     c.contact.elastic_table = table;
-    c.creep.law = CreepLawName::Polach;
+    c.creep.law = Some(CreepLawName::Polach);
     // The body laterally free of the frame, as steady curving takes it (tests/curve_entry.rs).
     c.secondary.lateral_stiffness_n_m = 0.0;
     c.track.curve_radius_m = radius;
@@ -163,7 +163,7 @@ fn the_wheelset_equations_carry_a_two_patch_wheel_s_yaw_moment_as_steady_curving
     let mut c = Config::default();
     c.contact.model = ContactModel::Profiles;
     c.contact.elastic_table = false;
-    c.creep.law = CreepLawName::Polach;
+    c.creep.law = Some(CreepLawName::Polach);
     c.secondary.lateral_stiffness_n_m = 0.0;
     c.track.curve_radius_m = 1000.0;
     c.track.gauge_m += 0.004;
@@ -208,7 +208,7 @@ fn the_wheelset_equations_carry_a_two_patch_wheel_s_yaw_moment_as_steady_curving
 fn leading_at_300_m() -> (Config, raildyn::vehicle::BogieModel, (f64, f64)) {
     let mut c = Config::default();
     c.contact.model = ContactModel::Profiles;
-    c.creep.law = CreepLawName::Polach;
+    c.creep.law = Some(CreepLawName::Polach);
     c.track.curve_radius_m = 300.0;
     let model = Model::new(c.clone()).unwrap();
     let bogie = model.bogie().unwrap();

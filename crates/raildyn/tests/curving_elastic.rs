@@ -256,10 +256,23 @@ fn load_shares_between_patches_in_two_point_contact() {
 }
 
 #[test]
+fn the_default_law_on_profiles_saturates() {
+    // Issue 40 item 9: unset, `creep.law` is Polach's on real profiles (the linear law warned
+    // in every curve at 1:20), the paper's linear law on its two arcs.
+    let (c, r) = curve(&case("1:20", 300.0));
+    assert_eq!(c.creep_law(), raildyn::config::CreepLawName::Polach);
+    assert!(r.unwrap().warnings.is_empty());
+    let paper = load(None, &[]).unwrap();
+    assert_eq!(paper.creep_law(), raildyn::config::CreepLawName::Linear);
+}
+
+#[test]
 fn linear_creep_beyond_friction_is_flagged() {
     // The paper's linear law does not saturate: at 150 m uncanted the wheels' creep forces
     // exceed μN, and the result says so.
-    let (_, r) = curve(&case("1:40", 150.0));
+    let mut sets = case("1:40", 150.0);
+    sets.push("creep.law=linear".into());
+    let (_, r) = curve(&sets);
     let r = r.unwrap();
     assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
     assert!(r.warnings[0].contains("leading right") && r.warnings[0].contains("polach"));
@@ -426,4 +439,24 @@ fn every_radius_at_1_m_converges_from_a_cold_start_with_every_law() {
         "{} failures: {failures:#?}",
         failures.len()
     );
+}
+
+#[test]
+fn issue_40_item_5_cases_converge_beside_their_neighbours() {
+    // The outside check's two isolated failures at 1:40 with their neighbours: 117 m at
+    // 7.6485 m/s with FASTSIM ("the wheel sinks into its rail at the end of a profile" while 116
+    // and 118 m converged) and 891 m at 12 m/s with the linear law (the line search stalled).
+    for (law, speed, radii) in [
+        ("fastsim", 7.6485, [116.0, 117.0, 118.0]),
+        ("linear", 12.0, [890.0, 891.0, 892.0]),
+    ] {
+        for rc in radii {
+            let mut sets = case("1:40", rc);
+            sets.push(format!("creep.law={law}"));
+            sets.push(format!("operation.speed_m_s={speed}"));
+            let (c, r) = curve(&sets);
+            let r = r.unwrap_or_else(|e| panic!("{law} {rc} m: {e}"));
+            assert_balanced(&c, &r, &format!("{law} {rc} m"));
+        }
+    }
 }

@@ -19,7 +19,7 @@ fn config(law: CreepLawName) -> Config {
     c.contact.model = ContactModel::Profiles;
     c.contact.linearisation = Linearisation::Elastic;
     c.track.rail_inclination_rad = Inclination::from_rad((1.0f64 / 40.0).atan());
-    c.creep.law = law;
+    c.creep.law = Some(law);
     c.validate().unwrap();
     c
 }

@@ -35,8 +35,10 @@ pub fn run(given: &super::Given, cmd: &Command) -> anyhow::Result<()> {
     match cmd {
         Command::Show => {
             let c = load_config(given)?;
-            let text = toml::to_string(&c)?;
-            print!("# raildyn effective configuration (SI units; see docs/model.md)\n\n{text}");
+            print!(
+                "# raildyn effective configuration (SI units; see docs/model.md)\n\n{}",
+                show(&c)?
+            );
         }
         Command::Check { file } => {
             let name = file.display().to_string();
@@ -80,15 +82,46 @@ pub fn run(given: &super::Given, cmd: &Command) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// `c` as TOML; where `creep.law` is unset, the law the contact model takes as a comment in its
+/// place (the key stays unset, so that the file shown reads back to the same configuration).
+fn show(c: &raildyn::config::Config) -> anyhow::Result<String> {
+    let text = toml::to_string(c)?;
+    if c.creep.law.is_some() {
+        return Ok(text);
+    }
+    let note = format!(
+        "[creep]\n# law = \"{}\": unset, {}\n",
+        c.creep_law().as_str(),
+        default_law_note(c)
+    );
+    Ok(text.replacen("[creep]\n", &note, 1))
+}
+
+/// Why the creep law is what it is where `creep.law` is unset.
+fn default_law_note(c: &raildyn::config::Config) -> String {
+    format!(
+        "the default on contact.model = \"{}\" (\"polach\" on real profiles, whose flanges ask \
+         more than μN of the linear law; \"linear\" on the paper's geometries)",
+        c.contact.model.as_str()
+    )
+}
+
 /// One line per key: the key, its value in `c`, its range or rule.
 fn keys_table(c: &raildyn::config::Config) -> String {
     use raildyn::config::{Param, ranges};
     let rows: Vec<(String, String, String)> = Param::ALL
         .iter()
         .map(|&p| {
-            let value = p
-                .get(c)
-                .map_or_else(|| "(unset)".to_string(), |v| v.to_string());
+            let value = match p.get(c) {
+                Some(v) => v.to_string(),
+                None if p == Param::CreepLaw => {
+                    format!(
+                        "\"{}\" (the contact model's default)",
+                        c.creep_law().as_str()
+                    )
+                }
+                None => "(unset)".to_string(),
+            };
             (p.key().to_string(), value, ranges::rule(p))
         })
         .collect();

@@ -170,12 +170,12 @@ fn parse_sweep(text: &str) -> anyhow::Result<(usize, Vec<f64>)> {
 /// The config with the command-line choices of law and FASTSIM grid applied.
 fn with_law_options(mut cfg: Config, args: &Args) -> anyhow::Result<Config> {
     if let Some(law) = &args.law {
-        cfg.creep.law = match law.as_str() {
+        cfg.creep.law = Some(match law.as_str() {
             "shen-hedrick-elkins" => CreepLawName::ShenHedrickElkins,
             "polach" => CreepLawName::Polach,
             "fastsim" => CreepLawName::Fastsim,
             _ => CreepLawName::Linear,
-        };
+        });
     }
     if let Some(grid) = &args.grid {
         let bad = || UsageError(format!("--grid {grid}: expected NXxNY, e.g. 48x44"));

@@ -40,8 +40,9 @@ pub struct Args {
 
 fn failure(e: CurvingError) -> anyhow::Error {
     match e {
-        CurvingError::NoConvergence { .. } => anyhow::Error::new(e),
-        other => UsageError(other.to_string()).into(),
+        CurvingError::Invalid(_) => UsageError(e.to_string()).into(),
+        // No equilibrium (off the tread, a wheel lifting, no convergence): the run failed.
+        other => anyhow::Error::new(other),
     }
 }
 
@@ -95,16 +96,16 @@ pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
     emit(&text, args.out.as_deref())
 }
 
-/// A wheel's CSV cells from its wheelset's name to its Y/Q (the curve CSVs of the bogie and of a
+/// A wheel's CSV cells from its wheelset's name to its Nadal flag (the curve CSVs of the bogie and of a
 /// whole vehicle share them): the wheelset's position, yaw and flange contact, the wheel's
-/// creepages and forces.
+/// creepages and forces, Y/Q and the Nadal limit at the flank angle with whether Y/Q passes it.
 pub(super) fn wheel_cells(
     wheelset: &str,
     w: &raildyn::analysis::curving::CurvingWheelset,
     wh: &raildyn::analysis::curving::CurvingWheel,
 ) -> String {
     format!(
-        "{wheelset},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        "{wheelset},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
         wh.side,
         Num(w.lateral_m),
         w.lateral_rel_pure_rolling_outward_m
@@ -122,6 +123,8 @@ pub(super) fn wheel_cells(
         Num(wh.lateral_force_n),
         Num(wh.vertical_force_n),
         Num(wh.y_over_q),
+        wh.nadal_limit.map_or(String::new(), |v| Num(v).to_string()),
+        wh.above_nadal,
     )
 }
 
@@ -151,10 +154,8 @@ uncompensated_acceleration_m_s2,cant_m,converged,iterations,residual\n",
     for (i, w) in r.wheelsets.iter().enumerate() {
         for wh in &w.wheels {
             s.push_str(&format!(
-                "{},{},{},{}{case}\n",
+                "{},{}{case}\n",
                 wheel_cells(if i == 0 { "leading" } else { "trailing" }, w, wh),
-                wh.nadal_limit.map_or(String::new(), |v| Num(v).to_string()),
-                wh.above_nadal,
                 Num(wh.t_gamma_n)
             ));
         }

@@ -9,7 +9,8 @@ use raildyn::analysis::curving::VehicleCurving;
 pub(super) fn csv(r: &VehicleCurving) -> String {
     let mut s = String::from(
         "wheelset,wheel,lateral_m,lateral_rel_pure_rolling_outward_m,yaw_rad,angle_of_attack_rad,flange_contact,\
-xi,eta,phi_per_m,fx_n,fy_n,mz_n_m,normal_force_n,lateral_force_n,vertical_force_n,y_over_q,t_gamma_n,\
+xi,eta,phi_per_m,fx_n,fy_n,mz_n_m,normal_force_n,lateral_force_n,vertical_force_n,y_over_q,\
+nadal_limit,above_nadal,t_gamma_n,\
 sum_y_outward_n,uncompensated_acceleration_m_s2,cant_m,converged,iterations,residual\n",
     );
     for (i, w) in r.wheelsets.iter().enumerate() {

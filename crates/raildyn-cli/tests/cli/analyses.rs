@@ -46,7 +46,10 @@ fn curve_balanced_and_errors() {
         "error: --radius-m 0: track.curve_radius_m = 0: must be non-zero (positive for a \
          left-hand curve, negative for a right-hand one)"
     );
-    let e = usage_error(&["curve", "--radius-m", "300", "--speed-m-s", "200"]);
+    // No equilibrium is a failure of the run (exit 1), not of its input.
+    let o = raildyn(&["curve", "--radius-m", "300", "--speed-m-s", "200"]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
     assert!(
         e.starts_with("error: no equilibrium on the tread: with a_q = 133.333 m/s²"),
         "{e}"

@@ -172,6 +172,25 @@ fn config_show_round_trips_through_check() {
     assert!(stdout(&o).ends_with(": ok\n"));
     let again = raildyn(&["--config", path.to_str().unwrap(), "config", "show"]);
     assert_eq!(stdout(&again), shown);
+    // The creep law unset: the contact model's default, shown as a comment (issue 40 item 9).
+    assert!(
+        shown.contains(
+            "[creep]\n# law = \"linear\": unset, the default on contact.model = \"two-arc-linear\""
+        ),
+        "{shown}"
+    );
+    let o = raildyn(&["config", "show", "--set", "contact.model=profiles"]);
+    assert!(
+        stdout(&o).contains("# law = \"polach\": unset"),
+        "{}",
+        stdout(&o)
+    );
+    let o = raildyn(&["config", "show", "--set", "creep.law=linear"]);
+    assert!(
+        stdout(&o).contains("[creep]\nlaw = \"linear\"\n"),
+        "{}",
+        stdout(&o)
+    );
 }
 
 #[test]

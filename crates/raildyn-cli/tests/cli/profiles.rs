@@ -152,7 +152,8 @@ fn stability_and_curving_run_on_profiles() {
         "--set",
         "track.curve_radius_m=2000",
     ]);
-    assert_eq!(o.status.code(), Some(2));
+    // No equilibrium of the rigid contact: a failure of the run (exit 1).
+    assert_eq!(o.status.code(), Some(1));
     let e = stderr(&o);
     assert!(
         e.contains("jump at y = -0.226 mm") && e.contains("two-point contact"),
@@ -340,6 +341,8 @@ fn the_pure_rolling_offset_on_profiles_lies_on_the_profiles() {
             "contact.model=profiles",
             "--set",
             "track.rail_inclination_rad=\"1:20\"",
+            "--set",
+            "creep.law=linear",
             "--radius-m",
             radius,
             "--format",

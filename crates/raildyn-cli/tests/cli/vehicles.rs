@@ -191,6 +191,58 @@ fn issue_33_curve_solves_a_whole_vehicle_and_says_so() {
 }
 
 #[test]
+fn a_whole_vehicle_s_curve_csv_carries_the_nadal_limit_as_its_json_does() {
+    // Issue 40 item 7: the bogie's CSV had `nadal_limit,above_nadal`, the whole vehicle's not.
+    let args = |format: &'static str| {
+        [
+            "--set",
+            "contact.model=profiles",
+            "--set",
+            "creep.law=polach",
+            "curve",
+            "--model",
+            "vehicle",
+            "--radius-m",
+            "250",
+            "--format",
+            format,
+        ]
+    };
+    let o = raildyn(&args("json"));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let o = raildyn(&args("csv"));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let mut lines = out.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (limit, above) = (col("nadal_limit"), col("above_nadal"));
+    let rows: Vec<Vec<String>> = lines
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    let wheels: Vec<&serde_json::Value> = j["wheelsets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|w| w["wheels"].as_array().unwrap())
+        .collect();
+    assert_eq!(rows.len(), wheels.len());
+    let mut limits = 0;
+    for (row, wheel) in rows.iter().zip(&wheels) {
+        match wheel["nadal_limit"].as_f64() {
+            Some(v) => {
+                limits += 1;
+                assert!((row[limit].parse::<f64>().unwrap() - v).abs() <= 1e-12 * v.abs());
+            }
+            None => assert!(row[limit].is_empty(), "{row:?}"),
+        }
+        assert_eq!(row[above], wheel["above_nadal"].to_string());
+    }
+    assert!(limits > 0, "no wheel on its flange at 250 m: {out}");
+}
+
+#[test]
 fn issue_33_sweeps_take_the_vehicle_whole_and_the_report_refuses_it() {
     let o = raildyn(&[
         "--set",

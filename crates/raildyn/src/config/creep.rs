@@ -44,8 +44,12 @@ impl CreepLawName {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Creep {
-    /// Creep-force law. Default `linear`: the paper's Kalker linear theory (its eq. 6).
-    pub law: CreepLawName,
+    /// Creep-force law. Unset, [`Config::creep_law`](super::Config::creep_law) takes
+    /// `linear` (the paper's Kalker linear theory, its eq. 6) on the paper's analytic
+    /// geometries and `polach` on real profiles, whose flanges ask several times μN of a law
+    /// that does not saturate (docs/model.md §3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub law: Option<CreepLawName>,
     /// Source of the coefficients. Default `hertz`: the paper says they depend on E, ν and the
     /// ellipse but gives no values.
     pub coefficients: CoefficientsFrom,
@@ -99,7 +103,7 @@ impl Default for Creep {
             youngs_modulus_pa: 2.1e11,
             poisson_ratio: 0.28,
             friction_coefficient: 0.4,
-            law: CreepLawName::Linear,
+            law: None,
             polach_ka: 1.0,
             polach_ks: 1.0,
             polach_friction_ratio: 1.0,

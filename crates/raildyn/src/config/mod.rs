@@ -70,6 +70,18 @@ impl Config {
         self.contact.central_contact_angle_rad + self.track.rail_inclination_rad.rad()
     }
 
+    /// The creep-force law in use: `creep.law`, or where it is unset the default of the
+    /// contact model: Polach's law (saturating at μN, Kalker's slope at zero with the default
+    /// `polach_ka = polach_ks = 1`) on real profiles, the paper's linear law on its analytic
+    /// geometries.
+    pub fn creep_law(&self) -> CreepLawName {
+        match (self.creep.law, self.contact.model) {
+            (Some(law), _) => law,
+            (None, ContactModel::Profiles) => CreepLawName::Polach,
+            (None, _) => CreepLawName::Linear,
+        }
+    }
+
     /// The amplitude of the harmonic linearisation in use, m (`None`: centred derivatives):
     /// `contact.linearisation_amplitude_m`, or [`PROFILE_LINEARISATION_AMPLITUDE_M`] for
     /// `contact.model = "profiles"` when it is unset.

@@ -147,7 +147,7 @@ params! {
     SecondaryYawDamperHalfSpacingM => secondary.yaw_damper_half_spacing_m: v;
     SecondaryBumpStopClearanceM => secondary.bump_stop_clearance_m: o;
     SecondaryBumpStopStiffnessNM => secondary.bump_stop_stiffness_n_m: v;
-    CreepLaw => creep.law: v;
+    CreepLaw => creep.law: o;
     CreepCoefficients => creep.coefficients: v;
     CreepF11N => creep.f11_n: o;
     CreepF22N => creep.f22_n: o;

@@ -9,9 +9,9 @@ use crate::creep::{
 };
 use crate::vehicle::{CoefficientSource, CreepModel};
 
-/// The creep-force law of `creep.law`.
+/// The creep-force law in use ([`Config::creep_law`]).
 pub fn creep_law(config: &Config) -> Result<Box<dyn CreepLaw>, CreepError> {
-    Ok(match config.creep.law {
+    Ok(match config.creep_law() {
         CreepLawName::Linear => Box::new(LinearKalker),
         CreepLawName::ShenHedrickElkins => Box::new(ShenHedrickElkins),
         CreepLawName::Polach => Box::new(polach(config)?),

@@ -153,8 +153,9 @@ fn inclination(
 pub(super) fn section_law(
     cfg: &Config,
 ) -> Result<(Config, &'static str, Option<String>), StudyError> {
-    if cfg.creep.law != CreepLawName::Linear {
-        return Ok((cfg.clone(), cfg.creep.law.as_str(), None));
+    let law = cfg.creep_law();
+    if law != CreepLawName::Linear {
+        return Ok((cfg.clone(), law.as_str(), None));
     }
     let c = cfg
         .with(Param::CreepLaw, "polach")

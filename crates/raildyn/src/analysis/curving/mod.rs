@@ -134,6 +134,15 @@ pub enum CurvingError {
         /// Why.
         source: WheelsetError,
     },
+    /// A wheelset's equations failed in the curve (the elastic contact's balance in height and
+    /// roll, a wheel or axle lift, a flange climb).
+    #[error("wheelset {wheelset} in the curve: {source}")]
+    Wheelset {
+        /// From 1.
+        wheelset: usize,
+        /// Why.
+        source: crate::vehicle::dynamics::DynamicsError,
+    },
     /// Newton's path left the tread: the load is more than the wheelsets carry on it.
     #[error(
         "no equilibrium on the tread: with a_q = {uncompensated_acceleration_m_s2:.3} m/s² the wheelsets are pushed beyond the contact geometry's range ({source}); lower the speed, add cant (--balanced), or use a larger radius"

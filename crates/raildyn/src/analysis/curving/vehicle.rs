@@ -152,11 +152,10 @@ fn dynamics_error(k: usize, e: crate::vehicle::dynamics::DynamicsError) -> Curvi
             wheelset: k + 1,
             source,
         },
-        other => CurvingError::Invalid(crate::invalid::InvalidInput::new(
-            format!("wheelset {}", k + 1),
-            "in the curve",
-            other.to_string(),
-        )),
+        source => CurvingError::Wheelset {
+            wheelset: k + 1,
+            source,
+        },
     }
 }
 
