@@ -32,8 +32,10 @@ use raildyn::vehicle::StabilityModel;
 /// through a curve entry: ``tangent_m`` (m) of straight track, a clothoid of ``transition_m``
 /// (m) over which curvature and cant rise linearly, then the circular curve of the config's
 /// ``track.curve_radius_m`` with ``track.cant_m`` (``raildyn simulate --scenario curve``).
-/// ``integrator`` is ``"dopri5"`` (Dormand–Prince 5(4)) or ``"bdf"`` (diffsol's implicit BDF,
-/// ``--integrator bdf``: far fewer evaluations on stiff, smooth runs).
+/// ``integrator`` is ``"auto"`` (Dormand–Prince 5(4), the rest of the run by BDF where it turns
+/// stiff with steps below 0.1 ms, as ``raildyn simulate``), ``"dopri5"`` (Dormand–Prince
+/// throughout) or ``"bdf"`` (diffsol's implicit BDF throughout: far fewer evaluations on stiff,
+/// smooth runs).
 /// Returns a dict: ``series`` (``time_s``, ``distance_m``, ``speed_m_s`` and every column of
 /// ``raildyn simulate --format csv``, ``wheelset1.lateral_m`` …, each a float64 array),
 /// ``summary`` (growth or decay, amplitude, frequency), ``forces`` (per wheelset from the
@@ -46,7 +48,7 @@ use raildyn::vehicle::StabilityModel;
 /// ``until_stopped=True`` it returns its samples before the stop instead, with ``stopped``
 /// (``time_s`` of the last sample, ``reason``; ``None`` for a whole run) and zero statistics.
 #[pyfunction]
-#[pyo3(signature = (config, model = None, speed_m_s = None, duration_s = 5.0, initial_lateral_m = 0.001, output_step_s = 0.005, rtol = 1e-6, speed_to_m_s = None, irregularities = None, scenario = "tangent", tangent_m = 20.0, transition_m = 60.0, integrator = "dopri5", spectrum = None, seed = 1, until_stopped = false))]
+#[pyo3(signature = (config, model = None, speed_m_s = None, duration_s = 5.0, initial_lateral_m = 0.001, output_step_s = 0.005, rtol = 1e-6, speed_to_m_s = None, irregularities = None, scenario = "tangent", tangent_m = 20.0, transition_m = 60.0, integrator = "auto", spectrum = None, seed = 1, until_stopped = false))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate<'py>(
     py: Python<'py>,
@@ -69,7 +71,7 @@ pub fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let method = raildyn::numerics::ode::Method::parse(integrator).ok_or_else(|| {
         errors::input(format!(
-            "integrator = {integrator:?}: must be \"dopri5\" or \"bdf\""
+            "integrator = {integrator:?}: must be \"auto\", \"dopri5\" or \"bdf\""
         ))
     })?;
     let which = stability_model(model, StabilityModel::FreeWheelset, &config.get().config)?;

@@ -158,10 +158,12 @@ pub struct Args {
         allow_hyphen_values = true
     )]
     output_step_s: f64,
-    /// The integrator: dopri5 (Dormand–Prince 5(4), explicit) or bdf (diffsol's variable-order
-    /// BDF, implicit: many times fewer evaluations where the creep modes are stiff and the
-    /// motion smooth; docs/PERFORMANCE.md "Integrators compared").
-    #[arg(long, default_value = "dopri5", value_parser = ["dopri5", "bdf"])]
+    /// The integrator: auto (Dormand–Prince 5(4), explicit, handing the rest of the run to BDF
+    /// where it turns stiff with steps below 0.1 ms: a stiff damper or a crawling speed), dopri5
+    /// (Dormand–Prince throughout) or bdf (diffsol's variable-order BDF, implicit, throughout:
+    /// many times fewer evaluations where the creep modes are stiff and the motion smooth;
+    /// docs/PERFORMANCE.md "Integrators compared").
+    #[arg(long, default_value = "auto", value_parser = ["auto", "dopri5", "bdf"])]
     integrator: String,
     /// Relative tolerance of the integrator (absolute 1e-9 of the state).
     #[arg(
@@ -553,10 +555,12 @@ fn table(
             f.max_unloading
         );
     }
-    let solver = if args.integrator == "bdf" {
-        "BDF (diffsol)"
-    } else {
-        "Dormand–Prince 5(4)"
+    let solver = match st.bdf_from_s {
+        _ if args.integrator == "bdf" => "BDF (diffsol)".to_string(),
+        Some(t) => format!(
+            "Dormand–Prince 5(4), from t = {t:.3e} s BDF (diffsol): the run turned stiff (steps held below 0.1 ms)"
+        ),
+        None => "Dormand–Prince 5(4)".to_string(),
     };
     let _ = if stopped.is_some() {
         writeln!(

@@ -584,3 +584,61 @@ fn issue_39_curve_options_are_checked_by_their_keys_ranges() {
         "{err}"
     );
 }
+
+/// Issue 39 item 7: a stiff damper (1e10 N·s/m, inside its range) and a crawling speed held the
+/// default integrator to microsecond steps (50 s of CPU for 0.3 s at 1e9 N·s/m, past 60 s at
+/// 1e10); the default hands such a run to BDF after 1 ms of it, finishes within 10,000 steps and
+/// says so.
+/// Counted in steps, not timed.
+#[test]
+fn issue_39_stiff_inputs_finish_by_handing_the_run_to_bdf() {
+    for args in [
+        &[
+            "--set",
+            "secondary.lateral_damping_n_s_m=1e10",
+            "simulate",
+            "--model",
+            "vehicle",
+        ][..],
+        &[
+            "--set",
+            "primary.lateral_damping_n_s_m=1e10",
+            "simulate",
+            "--model",
+            "bogie",
+        ],
+        &["simulate", "--model", "vehicle", "--speed-m-s", "0.001"],
+    ] {
+        let mut all = args.to_vec();
+        all.extend(["--duration-s", "0.3", "--quiet"]);
+        let o = raildyn(&all);
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let out = stdout(&o);
+        let line = out
+            .lines()
+            .find(|l| l.starts_with("solver:"))
+            .unwrap_or_else(|| panic!("{out}"));
+        assert!(
+            line.contains("BDF (diffsol): the run turned stiff"),
+            "{line}"
+        );
+        let steps: usize = line
+            .split(": ")
+            .last()
+            .and_then(|s| s.split(' ').next())
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("{line}"));
+        assert!(steps < 20_000, "{args:?}: {line}");
+    }
+    // The paper's bogie at its defaults is not stiff by that test: Dormand–Prince throughout.
+    let o = raildyn(&[
+        "simulate",
+        "--model",
+        "bogie",
+        "--duration-s",
+        "1",
+        "--quiet",
+    ]);
+    let out = stdout(&o);
+    assert!(out.contains("solver: Dormand–Prince 5(4), rtol"), "{out}");
+}

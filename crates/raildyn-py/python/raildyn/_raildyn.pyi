@@ -121,7 +121,7 @@ def simulate(
     scenario: str = "tangent",
     tangent_m: float = 20.0,
     transition_m: float = 60.0,
-    integrator: str = "dopri5",
+    integrator: str = "auto",
     spectrum: Optional[str] = None,
     seed: int = 1,
     until_stopped: bool = False,

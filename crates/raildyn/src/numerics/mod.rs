@@ -9,7 +9,5 @@ pub mod golden;
 pub mod newton;
 pub mod newton_dyn;
 pub mod ode;
-mod ode_bdf;
-mod ode_control;
 pub mod smoothing;
 pub mod spline;

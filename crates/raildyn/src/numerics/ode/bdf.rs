@@ -1,5 +1,5 @@
 //! The implicit integrator of the time domain: diffsol's variable-order BDF (NDF, after
-//! ode15s; `diffsol::Bdf`, dense LU of nalgebra) behind [`super::ode::integrate`]'s interface,
+//! ode15s; `diffsol::Bdf`, dense LU of nalgebra) behind [`super::integrate`]'s interface,
 //! for the stiff creep modes (a real eigenvalue near −1 000 1/s at 20 m/s) that hold an explicit
 //! method's steps near 3 ms. The Jacobian is diffsol's, from Jacobian–vector products that are
 //! forward differences of the right-hand side (one extra evaluation per product, the
@@ -11,7 +11,7 @@
 //! to diffsol, which shrinks the step; when the run cannot go on, the refusal is what is
 //! reported.
 
-use super::ode::{OdeError, OdeOptions, OdeStatistics};
+use super::{OdeError, OdeOptions, OdeStatistics};
 use diffsol::{
     DiffsolError, NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverStopReason, Vector,
 };
@@ -105,7 +105,18 @@ where
     }
 }
 
-/// [`super::ode::integrate`] by BDF, on the first `active` of the `N` states (the others are
+/// The output times of a run: `t0 + k·step`, the last one the run's end.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Grid {
+    /// The run's start, s.
+    pub t0: f64,
+    /// The output step, s.
+    pub step: f64,
+    /// The k of the first output still to observe (0: the start itself).
+    pub next: u64,
+}
+
+/// [`super::integrate`] by BDF, on the first `active` of the `N` states (the others are
 /// zero and stay so: diffsol sees a system of `active` states).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn integrate<const N: usize, E2>(
@@ -114,6 +125,26 @@ pub(super) fn integrate<const N: usize, E2>(
     t1: f64,
     y0: [f64; N],
     output_step: f64,
+    options: &OdeOptions,
+    observe: impl FnMut(f64, &[f64; N]),
+    active: usize,
+) -> Result<OdeStatistics, OdeError<E2>> {
+    let grid = Grid {
+        t0,
+        step: output_step,
+        next: 0,
+    };
+    integrate_from(f, (t0, y0), t1, grid, options, observe, active)
+}
+
+/// [`integrate`] from `(t0, y0)`, part way along a run whose outputs are `grid` (the one the
+/// explicit method hands over from when the run turns stiff, [`super::Method::Auto`]).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn integrate_from<const N: usize, E2>(
+    f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E2>,
+    (t0, y0): (f64, [f64; N]),
+    t1: f64,
+    grid: Grid,
     options: &OdeOptions,
     mut observe: impl FnMut(f64, &[f64; N]),
     active: usize,
@@ -155,12 +186,14 @@ pub(super) fn integrate<const N: usize, E2>(
     problem.ode_options.max_number_timesteps = options.max_steps;
     let mut solver = problem.bdf::<NalgebraLU<f64>>().map_err(|e| fail(e, t0))?;
     solver.set_stop_time(t1).map_err(|e| fail(e, t0))?;
-    observe(t0, &y0);
+    if grid.next == 0 {
+        observe(t0, &y0);
+    }
     let output_time = |k: u64| {
-        let t = t0 + k as f64 * output_step;
-        if t > t1 - 1e-9 * output_step { t1 } else { t }
+        let t = grid.t0 + k as f64 * grid.step;
+        if t > t1 - 1e-9 * grid.step { t1 } else { t }
     };
-    let mut k_out = 1u64;
+    let mut k_out = grid.next.max(1);
     let mut next = output_time(k_out);
     let mut y = [0.0; N];
     loop {
@@ -201,12 +234,13 @@ pub(super) fn integrate<const N: usize, E2>(
         steps: s.number_of_steps,
         rejected: s.number_of_error_test_failures + s.number_of_nonlinear_solver_fails,
         evaluations: r.evaluations.get(),
+        bdf_from_s: Some(t0),
     })
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::ode::{Method, OdeError, OdeOptions, integrate};
+    use super::super::{Method, OdeError, OdeOptions, integrate};
 
     fn options(method: Method) -> OdeOptions {
         OdeOptions {
@@ -220,7 +254,12 @@ mod tests {
     /// Prothero–Robinson: y' = −λ·(y − cos t) − sin t, y(0) = 1, exact y = cos t for any λ;
     /// with λ = 1e4 an explicit method is held to steps of ~3.3/λ, BDF is not.
     fn stiff(method: Method) -> (f64, usize, Vec<f64>) {
-        let lambda = 1e4;
+        let (y, stats, times) = stiff_at(method, 1e4);
+        (y, stats.evaluations, times)
+    }
+
+    /// [`stiff`] at any λ, with the run's statistics.
+    fn stiff_at(method: Method, lambda: f64) -> (f64, super::super::OdeStatistics, Vec<f64>) {
         let mut times = Vec::new();
         let mut last = 0.0;
         let stats = integrate(
@@ -239,7 +278,29 @@ mod tests {
             },
         )
         .unwrap();
-        (last, stats.evaluations, times)
+        (last, stats, times)
+    }
+
+    #[test]
+    fn auto_hands_a_run_to_bdf_where_stiffness_holds_its_steps_below_the_threshold() {
+        // λ = 1e6 holds Dormand–Prince to steps near 3.3e-6 s (3 million for the run): Hairer's
+        // test finds it stiff from its first steps, BDF takes the rest once that has lasted
+        // AUTO_SWITCH_SPAN_S, on the same output times, exact to the tolerance.
+        let (y, stats, times) = stiff_at(Method::Auto, 1e6);
+        assert!((y - 10.0f64.cos()).abs() < 1e-6, "{y}");
+        let from = stats.bdf_from_s.expect("handed to BDF");
+        let span = super::super::AUTO_SWITCH_SPAN_S;
+        assert!(from >= span && from < 1.1 * span, "{from}");
+        assert!(stats.evaluations < 5_000, "{stats:?}");
+        assert_eq!(times.len(), 41);
+        for (k, t) in times.iter().enumerate() {
+            assert!((t - 0.25 * k as f64).abs() < 1e-12, "{t}");
+        }
+        // λ = 1e4 holds it near 3.3e-4 s, above the threshold: Dormand–Prince's run to the bit.
+        let (y_auto, auto, _) = stiff_at(Method::Auto, 1e4);
+        let (y_dp, dp, _) = stiff_at(Method::DormandPrince, 1e4);
+        assert_eq!((y_auto, auto), (y_dp, dp));
+        assert_eq!(auto.bdf_from_s, None);
     }
 
     #[test]

@@ -6,130 +6,10 @@
 //! between steps are filled by the method's continuous extension of order 4 (Shampine 1986, as in
 //! Hairer's DOPRI5 code: no extra evaluation), so the output step does not bound the steps;
 //! [`OdeOptions::land_on_outputs`] cuts the steps to land on them instead.
-//!
-//! Written here, and kept as the default, for what docs/model.md §13 measured: it costs what
-//! diffsol's explicit TSIT45 costs per step and agrees with it to seven digits; the implicit
-//! alternative for stiff, smooth runs is diffsol's BDF ([`Method::Bdf`], `numerics::ode_bdf`),
-//! 14–15× fewer evaluations on the wheelset below its critical speed.
 
-use super::ode_control::{StepControl, starting_step};
-
-/// Tolerances and limits of a run.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct OdeOptions {
-    /// Relative tolerance.
-    pub rtol: f64,
-    /// Absolute tolerance, per component (the state's units).
-    pub atol: f64,
-    /// The first step, s (0: chosen from the derivative).
-    pub first_step: f64,
-    /// The largest step, s.
-    pub max_step: f64,
-    /// Refuse to go on after this many steps.
-    pub max_steps: usize,
-    /// The method.
-    pub method: Method,
-    /// Dormand–Prince: cut the steps to land on every output time (each output then a step's
-    /// own end point) instead of interpolating the outputs between steps (the default, `false`:
-    /// the output step no longer bounds the step, and a run whose step the stability of its
-    /// stiffest mode bounds takes the steps that bound allows).
-    pub land_on_outputs: bool,
-}
-
-/// The integration method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[non_exhaustive]
-pub enum Method {
-    /// Dormand–Prince 5(4), explicit (this module).
-    #[default]
-    DormandPrince,
-    /// Variable-order BDF (NDF), implicit, by diffsol (`numerics::ode_bdf`): for stiff runs;
-    /// `max_step` does not bound its steps.
-    Bdf,
-}
-
-impl Method {
-    /// `dopri5` or `bdf`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::DormandPrince => "dopri5",
-            Self::Bdf => "bdf",
-        }
-    }
-
-    /// From [`Method::as_str`]'s names.
-    pub fn parse(text: &str) -> Option<Self> {
-        match text {
-            "dopri5" => Some(Self::DormandPrince),
-            "bdf" => Some(Self::Bdf),
-            _ => None,
-        }
-    }
-}
-
-impl Default for OdeOptions {
-    fn default() -> Self {
-        Self {
-            rtol: 1e-6,
-            atol: 1e-9,
-            first_step: 0.0,
-            max_step: f64::INFINITY,
-            max_steps: 10_000_000,
-            method: Method::DormandPrince,
-            land_on_outputs: false,
-        }
-    }
-}
-
-/// What a run cost.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
-pub struct OdeStatistics {
-    /// Accepted steps.
-    pub steps: usize,
-    /// Rejected steps.
-    pub rejected: usize,
-    /// Evaluations of the right-hand side.
-    pub evaluations: usize,
-}
-
-/// Why a run stopped early.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum OdeError<E> {
-    /// The right-hand side failed.
-    #[error("at t = {time_s} s: {error}")]
-    Rhs {
-        /// Time, s.
-        time_s: f64,
-        /// Why.
-        error: E,
-    },
-    /// The step fell below the round-off of t.
-    #[error("at t = {time_s} s the step fell to {step_s:e} s: the motion is too stiff or singular")]
-    StepTooSmall {
-        /// Time, s.
-        time_s: f64,
-        /// Step, s.
-        step_s: f64,
-    },
-    /// Too many steps.
-    #[error("more than {0} steps")]
-    TooManySteps(usize),
-    /// The state left the finite numbers.
-    #[error("at t = {0} s the state is not finite")]
-    NotFinite(f64),
-    /// The caller asked the run to stop ([`crate::interrupt`]).
-    #[error("interrupted at t = {0} s")]
-    Interrupted(f64),
-    /// The implicit solver stopped (its own message).
-    #[error("at t = {time_s} s the BDF solver stopped: {message}")]
-    Solver {
-        /// Time, s.
-        time_s: f64,
-        /// diffsol's message.
-        message: String,
-    },
-}
+use super::control::{StepControl, starting_step};
+use super::stiffness::StiffnessTest;
+use super::{Method, OdeError, OdeOptions, OdeStatistics};
 
 // Dormand–Prince 5(4) coefficients.
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
@@ -186,27 +66,10 @@ const E: [f64; 7] = [
     -1.0 / 40.0,
 ];
 
-/// Integrates `y' = f(t, y)` from `t0` to `t1` (> t0) with `y0`, calling `observe(t, y)` at
-/// `t0` and at every output time `t0 + k·output_step` (between steps from the continuous
-/// extension, or, with [`OdeOptions::land_on_outputs`], at steps cut to land on them) and at
-/// `t1`. `f` writes the derivative into its last argument; state of `N` components.
-pub fn integrate<const N: usize, E2>(
-    f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E2>,
-    t0: f64,
-    t1: f64,
-    y0: [f64; N],
-    output_step: f64,
-    options: &OdeOptions,
-    observe: impl FnMut(f64, &[f64; N]),
-) -> Result<OdeStatistics, OdeError<E2>> {
-    integrate_active(f, t0, t1, y0, output_step, options, observe, N)
-}
-
-/// [`integrate`] of a system of `active` states held in the first `active` of `N` (a size
-/// the compiler knows; the others are zero, and `f` must leave their rates zero): the error
-/// norms are those of the `active` states, so that the steps are those of the system itself.
+/// [`super::integrate_active`] by Dormand–Prince; with [`Method::Auto`] the rest of a run that
+/// turns stiff by BDF (`super::stiffness`).
 #[allow(clippy::too_many_arguments)]
-pub fn integrate_active<const N: usize, E2>(
+pub(super) fn integrate<const N: usize, E2>(
     mut f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E2>,
     t0: f64,
     t1: f64,
@@ -216,10 +79,6 @@ pub fn integrate_active<const N: usize, E2>(
     mut observe: impl FnMut(f64, &[f64; N]),
     active: usize,
 ) -> Result<OdeStatistics, OdeError<E2>> {
-    let active = active.clamp(1, N);
-    if options.method == Method::Bdf {
-        return super::ode_bdf::integrate(f, t0, t1, y0, output_step, options, observe, active);
-    }
     let mut stats = OdeStatistics::default();
     let mut t = t0;
     let mut y = y0;
@@ -243,6 +102,9 @@ pub fn integrate_active<const N: usize, E2>(
         after_reject: false,
     };
     let mut y_new;
+    let auto = options.method == Method::Auto;
+    let mut stiffness = StiffnessTest::default();
+    let mut stiff = false;
     while t < t1 {
         if crate::interrupt::requested() {
             return Err(OdeError::Interrupted(t));
@@ -250,30 +112,15 @@ pub fn integrate_active<const N: usize, E2>(
         if stats.steps + stats.rejected >= options.max_steps {
             return Err(OdeError::TooManySteps(options.max_steps));
         }
-        let target = if options.land_on_outputs {
-            outputs.next().min(t1)
-        } else {
-            t1
-        };
-        let mut landing = false;
-        let mut step = control.h;
-        if t + step >= target - 1e-12 * target.abs().max(1.0) {
-            step = target - t;
-            landing = true;
-        }
-        if !landing && step <= 1e-14 * t.abs().max(1.0) {
-            return Err(OdeError::StepTooSmall {
-                time_s: t,
-                step_s: step,
-            });
-        }
+        let (step, landing, target) = next_step(t, t1, &outputs, &control, options)?;
         // A stage the right-hand side refuses (a trial state beyond what the model takes, as a
         // step too long into a flange) rejects the step; the run fails only when the step has
         // shrunk to round-off.
-        let err = match stages(&mut eval, t, &y, step, &mut k, &mut stats, options, active) {
-            Ok((next, err)) => {
+        let (err, h_rho) = match stages(&mut eval, t, &y, step, &mut k, &mut stats, options, active)
+        {
+            Ok((next, err, h_rho)) => {
                 y_new = next;
-                err
+                (err, h_rho)
             }
             Err(e) => {
                 if step <= 1e-12 * t.abs().max(1.0) {
@@ -290,17 +137,65 @@ pub fn integrate_active<const N: usize, E2>(
         if err <= 1.0 {
             stats.steps += 1;
             let t_new = if landing { target } else { t + step };
+            let started = t;
             outputs.passed(t, step, t_new, (&y, &y_new), &k, &mut observe);
             t = t_new;
             y = y_new;
             k[0] = k[6];
             control.accepted(err, step, landing, options.max_step);
+            if auto && stiffness.accepted(h_rho, step, started) && t < t1 {
+                stiff = true;
+                break;
+            }
         } else {
             stats.rejected += 1;
             control.rejected(err, step);
         }
     }
-    Ok(stats)
+    if !stiff {
+        return Ok(stats);
+    }
+    let grid = super::bdf::Grid {
+        t0,
+        step: output_step,
+        next: outputs.k,
+    };
+    let (at, first_step) = ((t, y), control.h);
+    super::stiffness::HandOver::<N> {
+        at,
+        grid,
+        first_step,
+        stats,
+    }
+    .finish(f, t1, options, observe, active)
+}
+
+/// The next step from `t`: the controller's, cut to land on `t1` (or on the next output where
+/// the steps land on them) where it reaches it; with whether it lands and where it aims. A step
+/// below the round-off of t that does not land is the error.
+fn next_step<E2>(
+    t: f64,
+    t1: f64,
+    outputs: &Outputs,
+    control: &StepControl,
+    options: &OdeOptions,
+) -> Result<(f64, bool, f64), OdeError<E2>> {
+    let target = if options.land_on_outputs {
+        outputs.next().min(t1)
+    } else {
+        t1
+    };
+    let step = control.h;
+    if t + step >= target - 1e-12 * target.abs().max(1.0) {
+        return Ok((target - t, true, target));
+    }
+    if step <= 1e-14 * t.abs().max(1.0) {
+        return Err(OdeError::StepTooSmall {
+            time_s: t,
+            step_s: step,
+        });
+    }
+    Ok((step, false, target))
 }
 
 /// The first step: as given, else Hairer's start; within the largest step, the run and (landing
@@ -405,8 +300,9 @@ impl<const N: usize> Dense<N> {
 }
 
 /// The six stages of one step of length `step` from `(t, y)` (`k[0]` = y'(t)), leaving the
-/// stages' derivatives in `k` (`k[6]` = y'(t + step), first same as last): the 5th-order state
-/// and the error estimate in the tolerance's RMS norm over the first `active` states.
+/// stages' derivatives in `k` (`k[6]` = y'(t + step), first same as last): the 5th-order state,
+/// the error estimate in the tolerance's RMS norm over the first `active` states, and Hairer's
+/// stiffness estimate `h·‖k7 − k6‖/‖y₁ − y₆‖` (y₆ the sixth stage's state, y₁ the step's end).
 #[allow(clippy::too_many_arguments)]
 fn stages<const N: usize, E2>(
     eval: &mut impl FnMut(f64, &[f64; N], &mut [f64; N], &mut OdeStatistics) -> Result<(), OdeError<E2>>,
@@ -417,9 +313,13 @@ fn stages<const N: usize, E2>(
     stats: &mut OdeStatistics,
     options: &OdeOptions,
     active: usize,
-) -> Result<([f64; N], f64), OdeError<E2>> {
+) -> Result<([f64; N], f64, f64), OdeError<E2>> {
     let mut stage = [0.0; N];
+    let mut sixth = [0.0; N];
     for s in 1..7 {
+        if s == 6 {
+            sixth = stage;
+        }
         for i in 0..N {
             let mut acc = 0.0;
             for (j, a) in A[s].iter().enumerate().take(s) {
@@ -430,6 +330,7 @@ fn stages<const N: usize, E2>(
         eval(t + C[s] * step, &stage, &mut k[s], stats)?;
     }
     let mut err = 0.0;
+    let (mut num, mut den) = (0.0, 0.0);
     for i in 0..active {
         let mut e = 0.0;
         for (j, w) in E.iter().enumerate() {
@@ -437,13 +338,20 @@ fn stages<const N: usize, E2>(
         }
         let s = options.atol + options.rtol * y[i].abs().max(stage[i].abs());
         err += (step * e / s).powi(2);
+        num += (k[6][i] - k[5][i]).powi(2);
+        den += (stage[i] - sixth[i]).powi(2);
     }
-    Ok((stage, (err / active as f64).sqrt()))
+    let h_rho = if den > 0.0 {
+        step * (num / den).sqrt()
+    } else {
+        0.0
+    };
+    Ok((stage, (err / active as f64).sqrt(), h_rho))
 }
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use super::super::{OdeOptions, integrate};
 
     /// ẍ = −ω²x as a first-order system `(x, v)`.
     fn oscillator(w: f64) -> impl FnMut(f64, &[f64; 2], &mut [f64; 2]) -> Result<(), ()> {

@@ -1,7 +1,7 @@
 //! Dormand–Prince's step control (`numerics::ode`): the PI controller of the step size on the
 //! error estimate, and Hairer's starting step.
 
-use super::ode::OdeOptions;
+use super::OdeOptions;
 
 /// Dormand–Prince's step size: a PI controller on the error estimate (Hairer's DOPRI5
 /// constants: β = 0.04, safety 0.9, growth in [0.2, 5]).
