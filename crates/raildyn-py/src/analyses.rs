@@ -159,11 +159,7 @@ pub(crate) fn creep_forces(
     a_per_m: Option<f64>,
     b_per_m: Option<f64>,
 ) -> PyResult<CreepOut> {
-    if !(speed_m_s.is_finite() && speed_m_s > 0.0) {
-        return Err(errors::input(format!(
-            "speed_m_s = {speed_m_s}: must be a positive speed in m/s"
-        )));
-    }
+    errors::check_speeds(&cfg.config, &[("speed_m_s", Some(speed_m_s))])?;
     let law = model::creep_law(&cfg.config).map_err(|e| errors::input(e.to_string()))?;
     let (a, b) = match (a_per_m, b_per_m) {
         (Some(a), Some(b)) => (a, b),
@@ -276,6 +272,13 @@ pub fn curve<'py>(
     let base = m.curve_case();
     let radii = scalar_or_array("radius_m", radius_m, base.radius_m)?;
     let speeds = scalar_or_array("speed_m_s", speed_m_s, base.speed_m_s)?;
+    let given: &[f64] = match &speeds {
+        Many::One(v) => std::slice::from_ref(v),
+        Many::Array(a) => a,
+    };
+    for &v in given {
+        errors::check_speeds(&cfg.config, &[("speed_m_s", Some(v))])?;
+    }
     let bogie = cfg.bogie()?;
     let case_at = |r: f64, v: f64| {
         let mut case = base;

@@ -37,6 +37,18 @@ pub fn input(message: impl Into<String>) -> PyErr {
     InputError::new_err(message.into())
 }
 
+/// Speeds given to a call (`speed_m_s` and its kin), each checked by the range of
+/// `operation.speed_m_s`, as `raildyn`'s options are: an `InputError` naming the argument.
+pub fn check_speeds(cfg: &raildyn::config::Config, given: &[(&str, Option<f64>)]) -> PyResult<()> {
+    for &(name, v) in given {
+        if let Some(v) = v {
+            cfg.with(raildyn::config::Param::OperationSpeedMS, v)
+                .map_err(|e| input(format!("{name} = {v}: {}", e.report(None))))?;
+        }
+    }
+    Ok(())
+}
+
 /// A solver that did not converge.
 pub fn convergence(message: impl Into<String>) -> PyErr {
     ConvergenceError::new_err(message.into())

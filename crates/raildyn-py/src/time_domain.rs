@@ -92,6 +92,10 @@ pub fn simulate<'py>(
             "rtol = {rtol}: must lie in (1e-14, 0.1)"
         )));
     }
+    errors::check_speeds(
+        &cfg,
+        &[("speed_m_s", speed_m_s), ("speed_to_m_s", speed_to_m_s)],
+    )?;
     let speed = speed_m_s.unwrap_or(cfg.operation.speed_m_s);
     let run = WheelsetRun {
         speed_m_s: speed,
@@ -261,12 +265,23 @@ pub fn critical_speed<'py>(
         ))
     })?;
     let cfg = model::time_domain_config(config.get().config.clone(), which);
+    errors::check_speeds(
+        &cfg,
+        &[
+            ("speed_from_m_s", speed_from_m_s),
+            ("speed_to_m_s", speed_to_m_s),
+        ],
+    )?;
+    let speeds = speeds.map(|s| s.as_array().to_vec());
+    for &v in speeds.iter().flatten() {
+        errors::check_speeds(&cfg, &[("speeds", Some(v))])?;
+    }
     let request = CriticalSpeedRequest {
         model: which,
         method,
         speed_from_m_s,
         speed_to_m_s,
-        speeds: speeds.map(|s| s.as_array().to_vec()),
+        speeds,
         duration_s,
         initial_lateral_m,
         threshold_m,

@@ -364,3 +364,17 @@ def test_a_preset_is_analysed_whole_as_by_the_cli(cli):
     )
     with pytest.raises(raildyn.InputError, match="analysed whole"):
         raildyn.stability(c, model="bogie")
+
+
+def test_speeds_are_checked_by_the_key_s_range():
+    # Issue 39 item 9: a speed given to a call is checked as operation.speed_m_s is.
+    cfg = raildyn.Config()
+    calls = [
+        lambda: raildyn.simulate(cfg, speed_m_s=1e300, duration_s=0.1),
+        lambda: raildyn.critical_speed(cfg, method="ramp", speed_from_m_s=1e300),
+        lambda: raildyn.creep(cfg, [[0.001, 0.0, 0.0]], speed_m_s=1e300),
+        lambda: raildyn.curve(cfg, speed_m_s=1e300),
+    ]
+    for call in calls:
+        with pytest.raises(raildyn.InputError, match=r"operation\.speed_m_s"):
+            call()

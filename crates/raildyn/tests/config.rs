@@ -435,3 +435,58 @@ fn config_with_validates_exactly_as_loading_does() {
         .unwrap_err();
     assert_eq!(e.to_string(), "wheelset.mass_kg = -1: must be positive");
 }
+
+/// Issue 39 item 9: the rules `raildyn config keys` lists are the rules validation enforces.
+/// Six differed (the back-to-back, the linearisation amplitude, the right wheel's rolling radius
+/// with ends the table included and validation refused, zero radii the table allowed, the
+/// profile table's step): every value inside a key's listed range is accepted and every value
+/// outside refused, on the paper's model and on real profiles, unless the key's rule names what
+/// else it depends on (`ranges::depends`).
+#[test]
+fn config_keys_rules_are_the_rules_validation_enforces() {
+    use raildyn::config::{Config, Param, ranges};
+    let base = Config::default();
+    let profiles = base.with(Param::ContactModel, "profiles").unwrap();
+    for cfg in [&base, &profiles] {
+        for &p in Param::ALL {
+            let Some(r) = ranges::range(p) else { continue };
+            if ranges::depends(p).is_some() {
+                continue;
+            }
+            let span = r.max - r.min;
+            let inside = [
+                if r.min_included {
+                    r.min
+                } else {
+                    r.min + 1e-9 * span
+                },
+                r.min + 1e-3 * span,
+                r.min + 0.5 * span,
+                if r.max_included {
+                    r.max
+                } else {
+                    r.max - 1e-9 * span
+                },
+            ];
+            for v in inside.into_iter().filter(|&v| !(r.nonzero && v == 0.0)) {
+                if let Err(e) = cfg.with(p, v) {
+                    panic!(
+                        "{} = {v:e} lies in {}: {}",
+                        p.key(),
+                        ranges::rule(p),
+                        e.report(None)
+                    );
+                }
+            }
+            let outside = [r.min - 1e-6 * span.max(1.0), r.max + 1e-6 * span.max(1.0)];
+            for v in outside.into_iter().chain(r.nonzero.then_some(0.0)) {
+                assert!(
+                    cfg.with(p, v).is_err(),
+                    "{} = {v:e} lies outside {} and was accepted",
+                    p.key(),
+                    ranges::rule(p)
+                );
+            }
+        }
+    }
+}

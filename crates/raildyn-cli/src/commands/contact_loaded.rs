@@ -18,6 +18,7 @@ fn failure(e: LoadedContactError) -> anyhow::Error {
 
 /// Runs the single-pose mode.
 pub fn run(cfg: Config, y_mm: f64, args: &Args) -> anyhow::Result<()> {
+    super::check_speeds(&cfg, &[("--speed-m-s", args.speed_m_s)])?;
     let model = Model::new(cfg).map_err(|e| UsageError(e.to_string()))?;
     let bogie = model.bogie().map_err(|e| UsageError(e.to_string()))?;
     let Some(elastic) = bogie.elastic.as_ref() else {

@@ -239,13 +239,7 @@ fn contact_inputs(cfg: &Config, args: &Args) -> anyhow::Result<(f64, f64, f64)> 
 /// Runs the command.
 pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
     let cfg = with_law_options(load_config(given)?, args)?;
-    if !(args.speed_m_s.is_finite() && args.speed_m_s > 0.0) {
-        return Err(UsageError(format!(
-            "--speed-m-s {}: must be a positive speed in m/s",
-            args.speed_m_s
-        ))
-        .into());
-    }
+    super::check_speeds(&cfg, &[("--speed-m-s", Some(args.speed_m_s))])?;
     let law = model::creep_law(&cfg).map_err(|e| {
         UsageError(match e {
             CreepError::Invalid(i) if i.name == "grid_nx" || i.name == "grid_ny" => {

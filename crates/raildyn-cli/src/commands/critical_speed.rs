@@ -109,6 +109,13 @@ fn failure(e: CriticalSpeedError) -> anyhow::Error {
 /// Runs the command.
 pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
     let cfg = load_config(given)?;
+    super::check_speeds(
+        &cfg,
+        &[
+            ("--speed-from-m-s", args.speed_from_m_s),
+            ("--speed-to-m-s", args.speed_to_m_s),
+        ],
+    )?;
     let which = super::model_of(args.model.as_deref(), StabilityModel::Bogie, &cfg)?;
     let cfg = raildyn::model::time_domain_config(cfg, which);
     let model = Model::new(cfg).map_err(|e| UsageError(e.to_string()))?;
@@ -126,6 +133,9 @@ pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
         ),
         None => None,
     };
+    for &v in speeds.iter().flatten() {
+        super::check_speeds(model.config(), &[("--speeds", Some(v))])?;
+    }
     let request = CriticalSpeedRequest {
         model: which,
         method: Method::parse(&args.method).unwrap_or(Method::Ramp),

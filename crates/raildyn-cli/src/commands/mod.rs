@@ -109,6 +109,25 @@ pub fn model_of(
         .map_err(|e| UsageError(format!("--model {}: {e}", given.unwrap_or_default())).into())
 }
 
+/// Speeds given on the command line (`--speed-m-s` and its kin), each checked by the range of
+/// `operation.speed_m_s` (the one place a range lives: unchecked, `--speed-m-s 1e300` printed
+/// three hundred digits and ran the model to an infinite state).
+pub fn check_speeds(cfg: &Config, given: &[(&str, Option<f64>)]) -> anyhow::Result<()> {
+    use raildyn::config::Param;
+    for &(option, v) in given {
+        if let Some(v) = v {
+            cfg.with(Param::OperationSpeedMS, v).map_err(|e| {
+                UsageError(format!(
+                    "{option} {}: {}",
+                    raildyn::invalid::number(v),
+                    e.report(None)
+                ))
+            })?;
+        }
+    }
+    Ok(())
+}
+
 /// Reads a text file; a missing or unreadable file is a usage error.
 pub fn read_text(path: &Path) -> anyhow::Result<String> {
     raildyn::text_file::read(path).map_err(|e| UsageError(e).into())

@@ -244,6 +244,14 @@ fn csv(h: &SystemHistory) -> String {
 /// Runs the command.
 pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
     let cfg = load_config(given)?;
+    super::check_speeds(
+        &cfg,
+        &[
+            ("--speed-m-s", args.speed_m_s),
+            ("--speed-from-m-s", args.speed_from_m_s),
+            ("--speed-to-m-s", args.speed_to_m_s),
+        ],
+    )?;
     let which = super::model_of(args.model.as_deref(), StabilityModel::FreeWheelset, &cfg)?;
     let cfg = raildyn::model::time_domain_config(cfg, which);
     // The model as resolved, for the outputs that name it.

@@ -61,6 +61,14 @@ fn usage(e: StabilityError) -> anyhow::Error {
 /// Runs the command.
 pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
     let cfg = load_config(given)?;
+    super::check_speeds(
+        &cfg,
+        &[
+            ("--speed-m-s", args.speed_m_s),
+            ("--speed-min-m-s", Some(args.speed_min_m_s)),
+            ("--speed-max-m-s", Some(args.speed_max_m_s)),
+        ],
+    )?;
     let model = super::model_of(args.model.as_deref(), StabilityModel::FreeWheelset, &cfg)?;
     if !(2..=100_000).contains(&args.grid) {
         return Err(UsageError(format!("--grid {}: must lie in 2 … 100 000", args.grid)).into());

@@ -585,6 +585,57 @@ fn issue_39_curve_options_are_checked_by_their_keys_ranges() {
     );
 }
 
+/// Issue 39 item 9: every option that gives a speed is checked by `operation.speed_m_s`'s range
+/// (`stability --speed-m-s 1e300` printed three hundred digits, `simulate` ran to an infinite
+/// state).
+#[test]
+fn issue_39_every_speed_option_is_checked_by_the_key_s_range() {
+    for args in [
+        &["stability", "--speed-m-s", "1e300"][..],
+        &["stability", "--speed-max-m-s", "1e300"],
+        &["simulate", "--speed-m-s", "1e300"],
+        &[
+            "simulate",
+            "--speed-from-m-s",
+            "10",
+            "--speed-to-m-s",
+            "1e300",
+        ],
+        &[
+            "critical-speed",
+            "--method",
+            "ramp",
+            "--speed-from-m-s",
+            "1e300",
+        ],
+        &[
+            "critical-speed",
+            "--method",
+            "bifurcation",
+            "--speeds",
+            "10,1e300",
+        ],
+        &["creep", "--speed-m-s", "1e300"],
+        &[
+            "contact",
+            "--set",
+            "contact.model=profiles",
+            "--at-y-mm",
+            "1",
+            "--speed-m-s",
+            "1e300",
+        ],
+    ] {
+        let err = usage_error(args);
+        assert!(
+            err.contains("operation.speed_m_s")
+                && err.contains("must lie in (0, 300]")
+                && err.len() < 200,
+            "{args:?}: {err}"
+        );
+    }
+}
+
 /// Issue 39 item 7: a stiff damper (1e10 N·s/m, inside its range) and a crawling speed held the
 /// default integrator to microsecond steps (50 s of CPU for 0.3 s at 1e9 N·s/m, past 60 s at
 /// 1e10); the default hands such a run to BDF after 1 ms of it, finishes within 10,000 steps and

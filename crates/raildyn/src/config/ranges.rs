@@ -19,6 +19,8 @@ pub struct Range {
     pub max: f64,
     /// Whether `max` itself is allowed.
     pub max_included: bool,
+    /// Whether 0 is excluded (a radius of curvature: its sign says which way).
+    pub nonzero: bool,
 }
 
 impl Range {
@@ -28,6 +30,7 @@ impl Range {
             min_included: true,
             max,
             max_included: true,
+            nonzero: false,
         }
     }
 
@@ -37,6 +40,7 @@ impl Range {
             min_included: false,
             max,
             max_included: false,
+            nonzero: false,
         }
     }
 
@@ -46,6 +50,7 @@ impl Range {
             min_included: true,
             max,
             max_included: false,
+            nonzero: false,
         }
     }
 
@@ -55,6 +60,15 @@ impl Range {
             min_included: false,
             max,
             max_included: true,
+            nonzero: false,
+        }
+    }
+
+    /// The range without 0.
+    const fn except_zero(self) -> Self {
+        Self {
+            nonzero: true,
+            ..self
         }
     }
 
@@ -70,17 +84,18 @@ impl Range {
         } else {
             v < self.max
         };
-        lo && hi
+        lo && hi && !(self.nonzero && v == 0.0)
     }
 
-    /// `[a, b]`, `(a, b]`, …
+    /// `[a, b]`, `(a, b]`, … (`except 0` where it is excluded).
     pub fn text(&self) -> String {
         format!(
-            "{}{}, {}{}",
+            "{}{}, {}{}{}",
             if self.min_included { '[' } else { '(' },
             short(self.min),
             short(self.max),
-            if self.max_included { ']' } else { ')' }
+            if self.max_included { ']' } else { ')' },
+            if self.nonzero { " except 0" } else { "" }
         )
     }
 }
@@ -111,21 +126,21 @@ pub fn range(p: Param) -> Option<Range> {
         WheelsetLoadKg => Range::closed(0.0, 5e4),
         ContactRailTransverseRadiusM => Range::above(0.0, 10.0),
         ContactEquivalentConicity => Range::above(0.0, 2.0),
-        ContactWheelTransverseRadiusM => Range::closed(-100.0, 100.0),
+        ContactWheelTransverseRadiusM => Range::closed(-100.0, 100.0).except_zero(),
         // The flange's clearance: a gap of 1 to 50 mm.
         ContactFlangewayClearanceM => Range::closed(1e-3, 0.05),
-        ContactBackToBackM => Range::closed(0.5, 2.0),
+        ContactBackToBackM => Range::open(1.0, 2.0),
         ContactProfileTableYMaxM => Range::closed(1e-3, 0.05),
         ContactProfileTableStepM => Range::closed(1e-6, 1e-3),
         // At least a micrometre: the harmonic gains are the rolling radius's (about 0.45 m)
         // fundamental over the amplitude, and below it they lose their digits to round-off
         // (1e-15 m gave the free wheelset's Vc as 27.3 m/s instead of 18.9, 1e-20 m γe = 2 698).
-        ContactLinearisationAmplitudeM => Range::closed(1e-6, 0.05),
+        ContactLinearisationAmplitudeM => Range::closed(1e-6, 0.02),
         ContactWheelProfileSmoothingM | ContactRailProfileSmoothingM => Range::above(0.0, 1e-3),
         ContactPenetrationReduction => Range::above(0.0, 1.0),
         ContactFlangeAngleRad => Range::open(0.0, std::f64::consts::FRAC_PI_2),
         CreepPoissonRatio => Range::below(0.0, 0.5),
-        TrackCurveRadiusM => Range::closed(-1e12, 1e12),
+        TrackCurveRadiusM => Range::closed(-1e12, 1e12).except_zero(),
         TrackCantM => Range::closed(-0.5, 0.5),
         TrackGaugeM => Range::closed(0.3, 3.0),
         BogieMassKg => Range::above(0.0, 5e4),
@@ -179,7 +194,10 @@ pub fn range(p: Param) -> Option<Range> {
 pub fn rule(p: Param) -> String {
     use Param::*;
     if let Some(r) = range(p) {
-        return format!("{} {}", r.text(), unit_note(p));
+        return match depends(p) {
+            Some(more) => format!("{} {}, {more}", r.text(), unit_note(p)),
+            None => format!("{} {}", r.text(), unit_note(p)),
+        };
     }
     match p {
         ContactModel => "two-arc-linear | two-arc-exact | conical | profiles",
@@ -215,6 +233,31 @@ pub fn rule(p: Param) -> String {
         _ => "see docs/model.md §8",
     }
     .to_string()
+}
+
+/// What validation asks of a numeric key beyond its range: the rules that depend on other keys
+/// (`validate`), for the table of keys.
+pub fn depends(p: Param) -> Option<&'static str> {
+    use Param::*;
+    Some(match p {
+        WheelsetLoadKg => "0 only with creep.coefficients = \"given\" (Hertz needs a load)",
+        ContactBackToBackM => "and below track.gauge_m",
+        TrackGaugeM => "and above contact.back_to_back_m and |track.cant_m|",
+        ContactProfileTableStepM => {
+            "and at most 2000 steps per side (profile_table_y_max_m / step)"
+        }
+        ContactLinearisationAmplitudeM => "and below contact.profile_table_y_max_m on profiles",
+        ContactWheelTransverseRadiusM => {
+            "negative for a convex tread, beyond contact.rail_transverse_radius_m if positive; \
+             exactly one of it and contact.equivalent_conicity"
+        }
+        ContactEquivalentConicity => "exactly one of it and contact.wheel_transverse_radius_m",
+        CreepF11N | CreepF22N | CreepF23NM | CreepF33NM2 => {
+            "only with creep.coefficients = \"given\", which needs all four"
+        }
+        TrackCantM => "and smaller in magnitude than track.gauge_m",
+        _ => return None,
+    })
 }
 
 /// Every numeric key against its range; the first outside is the error.

@@ -389,14 +389,8 @@ fn validate_profiles(c: &Config) -> Result<(), ConfigError> {
             "must be positive with at most 2000 steps per side",
         ));
     }
+    // Its range is checked with the others' (`ranges`).
     if let Some(a) = k.linearisation_amplitude_m {
-        if !(a > 0.0 && a <= 0.02) {
-            return Err(ConfigError::invalid(
-                "contact.linearisation_amplitude_m",
-                a,
-                "must lie in (0, 0.02] m",
-            ));
-        }
         if k.model == ContactModel::Profiles && a >= k.profile_table_y_max_m {
             return Err(ConfigError::invalid(
                 "contact.linearisation_amplitude_m",
@@ -423,15 +417,6 @@ fn validate_profiles(c: &Config) -> Result<(), ConfigError> {
                     "must lie in (0, 1e-3] m (an RMS deviation)",
                 ));
             }
-        }
-    }
-    if let Some(r) = k.rolling_radius_right_m {
-        if !(r > 0.1 && r < 1.0) {
-            return Err(ConfigError::invalid(
-                "contact.rolling_radius_right_m",
-                r,
-                "must lie between 0.1 and 1 m",
-            ));
         }
     }
     if let Some(b) = c.track.rail_inclination_right_rad {
