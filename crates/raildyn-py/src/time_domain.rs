@@ -89,7 +89,8 @@ pub fn simulate<'py>(
     let cfg = model::time_domain_config(config.get().config.clone(), which);
     if !(rtol.is_finite() && rtol > 1e-14 && rtol < 0.1) {
         return Err(errors::input(format!(
-            "rtol = {rtol}: must lie in (1e-14, 0.1)"
+            "rtol = {}: must lie in (1e-14, 0.1)",
+            raildyn::invalid::number(rtol)
         )));
     }
     errors::check_speeds(

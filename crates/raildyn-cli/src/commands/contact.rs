@@ -116,7 +116,10 @@ pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
         if ok {
             Ok(())
         } else {
-            Err(UsageError(format!("--{name} {v}: {rule}")))
+            Err(UsageError(format!(
+                "--{name} {}: {rule}",
+                raildyn::invalid::number(v)
+            )))
         }
     };
     let (ymax, step, yaw) = (args.y_max_mm, args.y_step_mm, args.yaw_rad);

@@ -34,7 +34,10 @@ pub fn run(cfg: Config, y_mm: f64, args: &Args) -> anyhow::Result<()> {
         if ok {
             Ok(())
         } else {
-            Err(UsageError(format!("--{name} {v}: {rule}")))
+            Err(UsageError(format!(
+                "--{name} {}: {rule}",
+                raildyn::invalid::number(v)
+            )))
         }
     };
     check(

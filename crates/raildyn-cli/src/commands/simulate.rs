@@ -264,7 +264,11 @@ pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
         .or(args.speed_m_s)
         .unwrap_or(cfg.operation.speed_m_s);
     if !(args.rtol.is_finite() && args.rtol > 1e-14 && args.rtol < 0.1) {
-        return Err(UsageError(format!("--rtol {}: must lie in (1e-14, 0.1)", args.rtol)).into());
+        return Err(UsageError(format!(
+            "--rtol {}: must lie in (1e-14, 0.1)",
+            raildyn::invalid::number(args.rtol)
+        ))
+        .into());
     }
     if args.format == Format::Parquet && args.out.is_none() {
         return Err(UsageError(

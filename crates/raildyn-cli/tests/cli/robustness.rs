@@ -636,6 +636,28 @@ fn issue_39_every_speed_option_is_checked_by_the_key_s_range() {
     }
 }
 
+/// Issue 39 item 9: an option's refusal quotes its number as a number, not three hundred digits.
+#[test]
+fn issue_39_refused_options_quote_their_numbers_short() {
+    for args in [
+        &["contact", "--yaw-rad", "1e300"][..],
+        &["contact", "--y-step-mm", "1e-300"],
+        &[
+            "contact",
+            "--set",
+            "contact.model=profiles",
+            "--at-y-mm",
+            "1",
+            "--roll-rad",
+            "1e300",
+        ],
+        &["simulate", "--rtol", "1e-300"],
+    ] {
+        let err = usage_error(args);
+        assert!(err.len() < 200 && err.contains("e"), "{args:?}: {err}");
+    }
+}
+
 /// Issue 39 item 7: a stiff damper (1e10 N·s/m, inside its range) and a crawling speed held the
 /// default integrator to microsecond steps (50 s of CPU for 0.3 s at 1e9 N·s/m, past 60 s at
 /// 1e10); the default hands such a run to BDF after 1 ms of it, finishes within 10,000 steps and
