@@ -93,10 +93,8 @@ pub fn simulate<'py>(
             raildyn::invalid::number(rtol)
         )));
     }
-    errors::check_speeds(
-        &cfg,
-        &[("speed_m_s", speed_m_s), ("speed_to_m_s", speed_to_m_s)],
-    )?;
+    let speeds = [("speed_m_s", speed_m_s), ("speed_to_m_s", speed_to_m_s)];
+    errors::check_speeds(&cfg, &speeds)?;
     let speed = speed_m_s.unwrap_or(cfg.operation.speed_m_s);
     let run = WheelsetRun {
         speed_m_s: speed,

@@ -238,8 +238,9 @@ fn contact_inputs(cfg: &Config, args: &Args) -> anyhow::Result<(f64, f64, f64)> 
 
 /// Runs the command.
 pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
-    let cfg = with_law_options(load_config(given)?, args)?;
+    let cfg = load_config(given)?;
     super::check_speeds(&cfg, &[("--speed-m-s", Some(args.speed_m_s))])?;
+    let cfg = with_law_options(cfg, args)?;
     let law = model::creep_law(&cfg).map_err(|e| {
         UsageError(match e {
             CreepError::Invalid(i) if i.name == "grid_nx" || i.name == "grid_ny" => {

@@ -241,28 +241,8 @@ fn csv(h: &SystemHistory) -> String {
     s
 }
 
-/// Runs the command.
-pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
-    let cfg = load_config(given)?;
-    super::check_speeds(
-        &cfg,
-        &[
-            ("--speed-m-s", args.speed_m_s),
-            ("--speed-from-m-s", args.speed_from_m_s),
-            ("--speed-to-m-s", args.speed_to_m_s),
-        ],
-    )?;
-    let which = super::model_of(args.model.as_deref(), StabilityModel::FreeWheelset, &cfg)?;
-    let cfg = raildyn::model::time_domain_config(cfg, which);
-    // The model as resolved, for the outputs that name it.
-    let args = &Args {
-        model: Some(which.as_str().to_string()),
-        ..args.clone()
-    };
-    let speed = args
-        .speed_from_m_s
-        .or(args.speed_m_s)
-        .unwrap_or(cfg.operation.speed_m_s);
+/// The tolerance in its range, and a Parquet output with its file.
+fn check_options(args: &Args) -> anyhow::Result<()> {
     if !(args.rtol.is_finite() && args.rtol > 1e-14 && args.rtol < 0.1) {
         return Err(UsageError(format!(
             "--rtol {}: must lie in (1e-14, 0.1)",
@@ -276,6 +256,34 @@ pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
         )
         .into());
     }
+    Ok(())
+}
+
+/// The speeds the options give.
+fn speeds_given(args: &Args) -> [(&'static str, Option<f64>); 3] {
+    [
+        ("--speed-m-s", args.speed_m_s),
+        ("--speed-from-m-s", args.speed_from_m_s),
+        ("--speed-to-m-s", args.speed_to_m_s),
+    ]
+}
+
+/// Runs the command.
+pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
+    let cfg = load_config(given)?;
+    super::check_speeds(&cfg, &speeds_given(args))?;
+    let which = super::model_of(args.model.as_deref(), StabilityModel::FreeWheelset, &cfg)?;
+    let cfg = raildyn::model::time_domain_config(cfg, which);
+    // The model as resolved, for the outputs that name it.
+    let args = &Args {
+        model: Some(which.as_str().to_string()),
+        ..args.clone()
+    };
+    let speed = args
+        .speed_from_m_s
+        .or(args.speed_m_s)
+        .unwrap_or(cfg.operation.speed_m_s);
+    check_options(args)?;
     let layout = scenario_layout(args, &cfg)?;
     let duration_s = duration(args, speed)?;
     let model = Model::new(cfg).map_err(|e| UsageError(e.to_string()))?;

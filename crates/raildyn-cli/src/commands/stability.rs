@@ -162,9 +162,22 @@ fn table(r: &StabilityReport) -> String {
         ));
     }
     if r.elastic_linearisation {
-        s.push_str(
+        s.push_str(&format!(
             "wheelsets linearised in elastic contact: the Jacobian of the nonlinear equations \
-             at the centred state, height and roll balanced (contact.linearisation = elastic)\n",
+             at the centred state, height and roll balanced (contact.linearisation = {})\n",
+            r.linearised
+        ));
+    } else if r.linearised == "jacobian" {
+        s.push_str(
+            "wheelsets linearised as the time domain runs them: the Jacobian of the nonlinear \
+             equations at the centred state, the creep coefficients following the pose and the \
+             load (contact.linearisation = jacobian)\n",
+        );
+    } else if r.linearisation.is_none() {
+        s.push_str(
+            "contact linearised at the centre: the geometry's slopes and the centred contact's \
+             creep coefficients (contact.linearisation = geometry; `jacobian` differentiates \
+             the nonlinear equations)\n",
         );
     }
     s.push_str(&format!("\nmodes at {} m/s:\n", r.speed_m_s));

@@ -114,7 +114,7 @@ fn stability_root_locus_and_errors() {
     assert_eq!(stdout(&o).lines().count(), 1 + 5 * 4);
     assert_eq!(
         usage_error(&["stability", "--speed-min-m-s", "0"]),
-        "error: speed_min_m_s = 0: must be positive and finite"
+        "error: --speed-min-m-s 0: operation.speed_m_s = 0: must be positive"
     );
     assert_eq!(
         usage_error(&[

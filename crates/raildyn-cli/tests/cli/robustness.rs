@@ -258,7 +258,7 @@ fn issue_39_a_tiny_linearisation_amplitude_is_refused() {
         let set = format!("contact.linearisation_amplitude_m={a}");
         let err = usage_error(&["--set", &set, "stability"]);
         assert!(
-            err.contains("contact.linearisation_amplitude_m") && err.contains("[1e-6, 0.05]"),
+            err.contains("contact.linearisation_amplitude_m") && err.contains("[1e-6, 0.02]"),
             "{err}"
         );
     }

@@ -167,6 +167,11 @@ pub enum Linearisation {
     Geometry,
     /// The nonlinear equations in elastic contact, differentiated at the centred state.
     Elastic,
+    /// The nonlinear equations the time domain integrates, differentiated at the centred state,
+    /// on any geometry and with any creep law (the creep coefficients' change with the pose and
+    /// the load included, which the geometry's linearisation leaves out); on real profiles in
+    /// elastic contact the same as `elastic`.
+    Jacobian,
 }
 
 impl Linearisation {
@@ -175,6 +180,7 @@ impl Linearisation {
         match self {
             Self::Geometry => "geometry",
             Self::Elastic => "elastic",
+            Self::Jacobian => "jacobian",
         }
     }
 }

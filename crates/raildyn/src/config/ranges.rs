@@ -210,7 +210,9 @@ pub fn rule(p: Param) -> String {
         | ContactWheelProfileRight
         | ContactRailProfileRight => "a bundled profile's name or a file path",
         ContactNormal => "auto | rigid | elastic",
-        ContactLinearisation => "geometry | elastic (elastic: real profiles in elastic contact)",
+        ContactLinearisation => {
+            "geometry | elastic | jacobian (elastic: real profiles in elastic contact; jacobian: any)"
+        }
         ContactFlange
         | ContactElasticTable
         | EffectsGravitationalStiffness

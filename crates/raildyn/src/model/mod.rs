@@ -383,21 +383,24 @@ impl Model {
         Ok(v.linear_system(&ws, &gamma))
     }
 
-    /// With `contact.linearisation = "elastic"`: the wheelset's matrices from its nonlinear
-    /// equations in elastic contact (`vehicle::linear_elastic`) at the time domain's config for
-    /// the free wheelset, with the rigid geometry's centred contact whose roll coefficient Γ the
+    /// With `contact.linearisation = "elastic"` or `"jacobian"`: the wheelset's matrices from its
+    /// nonlinear equations (`vehicle::linear_elastic`; the elastic contact's, or for `jacobian`
+    /// whichever contact the time domain runs) at the time domain's config for the free
+    /// wheelset, with the rigid geometry's centred contact whose roll coefficient Γ the
     /// vehicle's primary roll coupling takes, as the time domain's vehicle does. `None` with the
     /// geometry's linearisation.
     pub fn elastic_linearisation(
         &self,
     ) -> Result<Option<(WheelsetMatrices, CentredContact)>, ModelError> {
-        if self.config.contact.linearisation != crate::config::Linearisation::Elastic {
+        use crate::config::Linearisation;
+        let linearisation = self.config.contact.linearisation;
+        if linearisation == Linearisation::Geometry {
             return Ok(None);
         }
         let bogie = self.bogie()?;
         // Real profiles in elastic contact (validated): no analytic flange.
         let w = WheelsetModel::of_bogie(&bogie, wheelset_inertia(&self.config));
-        if w.elastic.is_none() {
+        if w.elastic.is_none() && linearisation == Linearisation::Elastic {
             return Err(ContactError::InvalidParameter(InvalidInput::new(
                 "contact.linearisation",
                 "elastic",

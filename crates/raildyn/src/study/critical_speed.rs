@@ -168,7 +168,8 @@ pub fn nonlinear_critical_speed(
         method: req.method,
         linear_critical_speed_m_s: linear,
         elastic_linearisation: model.config().contact.linearisation
-            == crate::config::Linearisation::Elastic,
+            != crate::config::Linearisation::Geometry
+            && model.elastic().is_some(),
         nonlinear_critical_speed_m_s: None,
         speed_from_m_s: from,
         speed_to_m_s: to,

@@ -136,7 +136,7 @@ pub fn hunting_section(
 fn elastic_critical_speed(model: &Model) -> Option<f64> {
     use crate::config::Linearisation;
     let config = model.config();
-    if model.elastic().is_none() || config.contact.linearisation == Linearisation::Elastic {
+    if model.elastic().is_none() || config.contact.linearisation != Linearisation::Geometry {
         return None;
     }
     let mut elastic = config.clone();

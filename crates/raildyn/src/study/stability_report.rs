@@ -70,6 +70,10 @@ pub struct StabilityReport {
     /// geometry's linearisation.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub elastic_linearisation: bool,
+    /// What the linear model linearises: `contact.linearisation` ("geometry": the contact
+    /// geometry's slopes with the centred contact's creep coefficients; "elastic", "jacobian":
+    /// the Jacobian of the time domain's nonlinear equations at the centred state).
+    pub linearised: &'static str,
 }
 
 /// The contact's harmonic linearisation.
@@ -109,9 +113,10 @@ impl StabilityReport {
             return Err(InvalidInput::new("grid", request.grid, "must lie in 2 … 100 000").into());
         }
         let cfg = model.config();
-        let elastic = cfg.contact.linearisation == crate::config::Linearisation::Elastic;
-        // The geometry's linearisation is reported with its centred contact; the elastic one
-        // has no amplitude to report.
+        let linearised = cfg.contact.linearisation;
+        let elastic = linearised != crate::config::Linearisation::Geometry;
+        // The geometry's linearisation is reported with its centred contact; the Jacobian has
+        // no amplitude to report.
         let (system, centre) = if elastic {
             (model.stability_system(request.model)?, None)
         } else {
@@ -152,7 +157,8 @@ impl StabilityReport {
             eigenvalues,
             modes,
             linearisation,
-            elastic_linearisation: elastic,
+            elastic_linearisation: elastic && model.elastic().is_some(),
+            linearised: linearised.as_str(),
         })
     }
 }
