@@ -224,6 +224,14 @@ fn main() -> ExitCode {
     };
     // Never filled: `model_layers` took them out (see there).
     debug_assert!(cli.config.is_empty() && cli.sets.is_empty() && cli.vehicle.is_empty());
+    // Output into a pipe that closed (`raildyn sweep … | head`) ends the process as it ends
+    // other tools, by SIGPIPE's default action, instead of a panic of the standard library's
+    // print (exit 101): Rust starts programs with SIGPIPE ignored.
+    #[cfg(unix)]
+    // SAFETY: resetting a signal's disposition to its default before any thread is started.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     // A write interrupted by Ctrl-C, a kill or a hang-up leaves no temporary file behind.
     if let Err(e) = raildyn_cli::cleanup::remove_pending_on_signals() {
         eprintln!(

@@ -715,3 +715,33 @@ fn issue_39_stiff_inputs_finish_by_handing_the_run_to_bdf() {
     let out = stdout(&o);
     assert!(out.contains("solver: Dormand–Prince 5(4), rtol"), "{out}");
 }
+
+/// A reader that closes the pipe after the first line ends the run quietly (SIGPIPE's default
+/// action, as other tools), not with a panic of the standard library's print (exit 101).
+#[cfg(unix)]
+#[test]
+fn a_closed_pipe_ends_the_run_quietly() {
+    use std::io::{BufRead, BufReader};
+    use std::os::unix::process::ExitStatusExt;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_raildyn"))
+        .args(["sweep", "--param", "track.curve_radius_m=100:5000:5"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(first.starts_with("case,"), "{first}");
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_ne!(out.status.code(), Some(101), "{err}");
+    assert!(
+        out.status.success() || out.status.signal() == Some(13),
+        "{:?}: {err}",
+        out.status
+    );
+}
