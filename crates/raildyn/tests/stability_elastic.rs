@@ -14,6 +14,8 @@ use raildyn::vehicle::StabilityModel;
 use raildyn::vehicle::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
 use raildyn::vehicle::linear_elastic::elastic_wheelset_matrices;
 
+mod common;
+
 fn config(law: CreepLawName) -> Config {
     let mut c = Config::default();
     c.contact.model = ContactModel::Profiles;
@@ -45,15 +47,7 @@ fn envelope_and_eigenvalue(
     let h = simulate_system(&model, which, &run, &|_| {}).unwrap();
     let s = h.summary();
     let (sigma, f) = (s.envelope_rate_per_s.unwrap(), s.frequency_hz.unwrap());
-    let (re, im) = model
-        .stability_system(which)
-        .unwrap()
-        .eigenvalues(speed)
-        .unwrap()
-        .into_iter()
-        .filter(|e| e.1 > 0.0)
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .unwrap();
+    let (re, im) = common::least_damped(&model, which, speed);
     let fe = im / std::f64::consts::TAU;
     println!(
         "{which:?} at {speed} m/s, {:?}: simulated σ = {sigma:.4} 1/s at {f:.4} Hz; eigenvalue {re:.4} 1/s at {fe:.4} Hz",

@@ -12,24 +12,17 @@ use raildyn::numerics::ode::OdeOptions;
 use raildyn::vehicle::StabilityModel;
 use raildyn::vehicle::dynamics::{WheelsetModel, WheelsetMotion};
 
+mod common;
+
+/// [`common::least_damped`] of the model `c` assembles.
+fn least_damped(c: &Config, which: StabilityModel, speed: f64) -> (f64, f64) {
+    common::least_damped(&Model::new(c.clone()).unwrap(), which, speed)
+}
+
 fn config(sets: &[&str]) -> Config {
     let mut all: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     all.push("contact.linearisation=jacobian".into());
     load(None, &all).unwrap_or_else(|e| panic!("{sets:?}: {e}"))
-}
-
-/// The least damped oscillating eigenvalue of `which` at `speed`: (re 1/s, im rad/s).
-fn least_damped(c: &Config, which: StabilityModel, speed: f64) -> (f64, f64) {
-    Model::new(c.clone())
-        .unwrap()
-        .stability_system(which)
-        .unwrap()
-        .eigenvalues(speed)
-        .unwrap()
-        .into_iter()
-        .filter(|e| e.1 > 0.0)
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .unwrap()
 }
 
 #[test]

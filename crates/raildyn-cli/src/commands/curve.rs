@@ -7,7 +7,6 @@ use crate::output::{Format, Num, Table, emit};
 use raildyn::analysis::curving;
 use raildyn::analysis::{CurvingError, CurvingResult};
 use raildyn::config::Param;
-use raildyn::invalid::number;
 use raildyn::model::Model;
 use std::path::PathBuf;
 
@@ -56,9 +55,7 @@ pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
         ("--speed-m-s", Param::OperationSpeedMS, args.speed_m_s),
     ] {
         if let Some(v) = v {
-            cfg = cfg
-                .with(param, v)
-                .map_err(|e| UsageError(format!("{option} {}: {}", number(v), e.report(None))))?;
+            cfg = super::with_option(&cfg, option, param, v)?;
         }
     }
     let which = super::model_of(

@@ -109,20 +109,31 @@ pub fn model_of(
         .map_err(|e| UsageError(format!("--model {}: {e}", given.unwrap_or_default())).into())
 }
 
+/// `cfg` with a command-line option's value `v` as the key `param`, checked by the key's rule
+/// (the one place a range lives); the refusal names the option and the key.
+pub fn with_option(
+    cfg: &Config,
+    option: &str,
+    param: raildyn::config::Param,
+    v: f64,
+) -> anyhow::Result<Config> {
+    cfg.with(param, v).map_err(|e| {
+        UsageError(format!(
+            "{option} {}: {}",
+            raildyn::invalid::number(v),
+            e.report(None)
+        ))
+        .into()
+    })
+}
+
 /// Speeds given on the command line (`--speed-m-s` and its kin), each checked by the range of
-/// `operation.speed_m_s` (the one place a range lives: unchecked, `--speed-m-s 1e300` printed
-/// three hundred digits and ran the model to an infinite state).
+/// `operation.speed_m_s` ([`with_option`]; unchecked, `--speed-m-s 1e300` printed three hundred
+/// digits and ran the model to an infinite state).
 pub fn check_speeds(cfg: &Config, given: &[(&str, Option<f64>)]) -> anyhow::Result<()> {
-    use raildyn::config::Param;
     for &(option, v) in given {
         if let Some(v) = v {
-            cfg.with(Param::OperationSpeedMS, v).map_err(|e| {
-                UsageError(format!(
-                    "{option} {}: {}",
-                    raildyn::invalid::number(v),
-                    e.report(None)
-                ))
-            })?;
+            with_option(cfg, option, raildyn::config::Param::OperationSpeedMS, v)?;
         }
     }
     Ok(())

@@ -48,3 +48,21 @@ pub fn bogie(c: &raildyn::config::Config) -> raildyn::vehicle::BogieModel {
 pub fn model(c: &raildyn::config::Config) -> raildyn::model::Model {
     raildyn::model::Model::new(c.clone()).unwrap()
 }
+
+/// The least damped oscillating eigenvalue of `which`'s linear system at `speed` (the one with
+/// the largest real part among those of positive frequency): (re 1/s, im rad/s).
+pub fn least_damped(
+    model: &raildyn::model::Model,
+    which: raildyn::vehicle::StabilityModel,
+    speed: f64,
+) -> (f64, f64) {
+    model
+        .stability_system(which)
+        .unwrap()
+        .eigenvalues(speed)
+        .unwrap()
+        .into_iter()
+        .filter(|e| e.1 > 0.0)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .unwrap()
+}

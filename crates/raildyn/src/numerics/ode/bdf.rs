@@ -116,29 +116,10 @@ pub(super) struct Grid {
     pub next: u64,
 }
 
-/// [`super::integrate`] by BDF, on the first `active` of the `N` states (the others are
-/// zero and stay so: diffsol sees a system of `active` states).
-#[allow(clippy::too_many_arguments)]
-pub(super) fn integrate<const N: usize, E2>(
-    f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E2>,
-    t0: f64,
-    t1: f64,
-    y0: [f64; N],
-    output_step: f64,
-    options: &OdeOptions,
-    observe: impl FnMut(f64, &[f64; N]),
-    active: usize,
-) -> Result<OdeStatistics, OdeError<E2>> {
-    let grid = Grid {
-        t0,
-        step: output_step,
-        next: 0,
-    };
-    integrate_from(f, (t0, y0), t1, grid, options, observe, active)
-}
-
-/// [`integrate`] from `(t0, y0)`, part way along a run whose outputs are `grid` (the one the
-/// explicit method hands over from when the run turns stiff, [`super::Method::Auto`]).
+/// [`super::integrate`] by BDF from `(t0, y0)`, on the first `active` of the `N` states (the
+/// others are zero and stay so: diffsol sees a system of `active` states), part way along a run
+/// whose outputs are `grid` (from its start, `grid.next = 0`; or where the explicit method hands
+/// over when the run turns stiff, [`super::Method::Auto`]).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn integrate_from<const N: usize, E2>(
     f: impl FnMut(f64, &[f64; N], &mut [f64; N]) -> Result<(), E2>,

@@ -175,7 +175,14 @@ pub fn integrate_active<const N: usize, E2>(
 ) -> Result<OdeStatistics, OdeError<E2>> {
     let active = active.clamp(1, N);
     match options.method {
-        Method::Bdf => bdf::integrate(f, t0, t1, y0, output_step, options, observe, active),
+        Method::Bdf => {
+            let grid = bdf::Grid {
+                t0,
+                step: output_step,
+                next: 0,
+            };
+            bdf::integrate_from(f, (t0, y0), t1, grid, options, observe, active)
+        }
         _ => dormand_prince::integrate(f, t0, t1, y0, output_step, options, observe, active),
     }
 }
