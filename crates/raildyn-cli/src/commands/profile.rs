@@ -5,7 +5,7 @@ use crate::UsageError;
 use crate::output::{Format, Num, Table, emit};
 use crate::plot::{Chart, svg};
 use raildyn::profile::{Profile, track};
-use raildyn::study::figure::Series;
+use raildyn::study::figure::{Colour, Line, Series};
 use std::path::PathBuf;
 
 /// `raildyn profile …`.
@@ -102,12 +102,14 @@ pub fn run(cmd: &Command) -> anyhow::Result<()> {
             x_label: "y [mm]".into(),
             y_label: "z [mm]".into(),
             log_x: false,
-            series: vec![Series {
-                label: args.source.clone(),
-                points: p.points().map(|(y, z)| (y * 1e3, z * 1e3)).collect(),
-                dashed: false,
-                markers: false,
-            }],
+            series: vec![Series::new(
+                args.source.clone(),
+                p.points().map(|(y, z)| (y * 1e3, z * 1e3)).collect(),
+                Colour::Cycle(0),
+                Line::Solid,
+            )],
+            y_range: None,
+            note: None,
         };
         let text = svg(&chart).map_err(|e| anyhow::anyhow!(e))?;
         return crate::output::emit(&text, Some(path));

@@ -26,6 +26,55 @@ window.addEventListener('load', () => {
     try { x.send(); if (x.status !== 200 && x.status !== 0) out.push('link ' + h + ': ' + x.status); }
     catch (e) { out.push('broken link ' + h); }
   });
+  // Figures an engineer reads (issue 40 item 13): the legend box (the rect drawn with the
+  // legend's border colour; what follows it is the legend's own samples and text) covers no
+  // plotted line or marker (stroke-width 2 and more, drawn before it), and no marker (a cross's
+  // two lines) covers a text of the figure (tick labels, axis titles).
+  d.querySelectorAll('svg').forEach((s, i) => {
+    const all = Array.from(s.querySelectorAll('*'));
+    const name = 'figure ' + i + ' (' + (s.querySelector('text') || {textContent: '?'}).textContent.trim() + ')';
+    const k = all.findIndex(e => e.tagName === 'rect' && e.getAttribute('stroke') === '#B4B4B4');
+    const drawn = k < 0 ? all : all.slice(0, k);
+    const wide = e => parseFloat(e.getAttribute('stroke-width') || '0') >= 2;
+    const segments = [];
+    drawn.filter(e => e.tagName === 'polyline' && wide(e)).forEach(e => {
+      const p = e.getAttribute('points').trim().split(/\s+/).map(q => q.split(',').map(Number));
+      for (let j = 0; j + 1 < p.length; j++) segments.push([p[j][0], p[j][1], p[j + 1][0], p[j + 1][1]]);
+      if (p.length === 1) segments.push([p[0][0], p[0][1], p[0][0], p[0][1]]);
+    });
+    const crosses = drawn.filter(e => e.tagName === 'line' && wide(e))
+      .map(e => ['x1', 'y1', 'x2', 'y2'].map(a => Number(e.getAttribute(a))));
+    // Whether the segment (x1, y1)–(x2, y2) meets the box [x0, x0 + w] × [y0, y0 + h]
+    // (Liang–Barsky).
+    const meets = (q, x0, y0, w, h) => {
+      let t0 = 0, t1 = 1;
+      const dx = q[2] - q[0], dy = q[3] - q[1];
+      for (const [p, r] of [[-dx, q[0] - x0], [dx, x0 + w - q[0]], [-dy, q[1] - y0], [dy, y0 + h - q[1]]]) {
+        if (p === 0) { if (r < 0) return false; continue; }
+        const t = r / p;
+        if (p < 0) { if (t > t1) return false; if (t > t0) t0 = t; }
+        else { if (t < t0) return false; if (t < t1) t1 = t; }
+      }
+      return true;
+    };
+    if (k >= 0) {
+      const b = all[k], bx = +b.getAttribute('x'), by = +b.getAttribute('y');
+      const bw = +b.getAttribute('width'), bh = +b.getAttribute('height');
+      const hit = segments.concat(crosses).find(q => meets(q, bx, by, bw, bh));
+      if (hit) out.push(name + ': the legend box covers the data at ' + hit.slice(0, 2).join(','));
+    }
+    drawn.filter(e => e.tagName === 'text').forEach(t => {
+      const r = t.getBBox();
+      const hit = crosses.find(q => meets(q, r.x, r.y, r.width, r.height));
+      if (hit) out.push(name + ': a marker covers the label "' + t.textContent.trim() + '"');
+    });
+  });
+  // A table's text column keeps a readable width (the contact table's note squeezed to one
+  // character per line at 420 px).
+  d.querySelectorAll('td').forEach(td => {
+    const words = td.textContent.trim().split(/\s+/).length;
+    if (words >= 5 && td.getBoundingClientRect().width < 100) out.push('a table cell ' + Math.round(td.getBoundingClientRect().width) + ' px wide: "' + td.textContent.trim().slice(0, 40) + '"');
+  });
   if (d.documentElement.scrollWidth > WIDTH + 1) out.push('the page is ' + d.documentElement.scrollWidth + ' px wide in a WIDTH px window');
   document.body.setAttribute('data-result', out.length ? out.join(' | ') : 'OK');
 });

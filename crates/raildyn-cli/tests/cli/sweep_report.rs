@@ -224,7 +224,7 @@ fn report_writes_every_file_with_consistent_verdicts() {
     let sections = html.matches("<h2 id=").count();
     assert!(sections >= 15 && html.matches("<li><a href=\"#").count() == sections);
     // A partly confirmed claim has its own colour.
-    assert!(html.contains("class=\"partial\">holds for α12 only"));
+    assert!(html.contains("class=\"partial text\">holds for α12 only"));
     // Figure text at least 12 px.
     for size in html.split("font-size=\"").skip(1) {
         let px: f64 = size[..size.find('"').unwrap()].parse().unwrap();

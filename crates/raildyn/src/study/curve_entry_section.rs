@@ -10,7 +10,7 @@ use crate::analysis::simulation::{
 };
 use crate::config::{Config, Param};
 use crate::model::Model;
-use crate::study::figure::{Figure, Series};
+use crate::study::figure::{Colour, Figure, Line, Series};
 use crate::study::report::StudyError;
 use crate::vehicle::StabilityModel;
 use crate::vehicle::layout::TrackLayout;
@@ -104,7 +104,11 @@ fn entry_run(
     let trace = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
         time.iter().enumerate().map(|(k, t)| (*t, f(k))).collect()
     };
-    let target = |label: &str, v: Option<f64>| target(label, v, duration_s);
+    // A colour per wheelset (axle), the steady value dashed in its colour, limits dotted.
+    let target =
+        |label: &str, v: Option<f64>, colour| constant(label, v, duration_s, colour, Line::Dashed);
+    let limit =
+        |label: &str, v: Option<f64>| constant(label, v, duration_s, Colour::Limit, Line::Dotted);
     use crate::analysis::simulation::wheel_column::{RIGHT_Y_OVER_Q, SUM_Y};
     // The left-hand curve's outer wheel is the right one (steady curving's wheel 1).
     let outer = 1;
@@ -121,12 +125,22 @@ fn entry_run(
         y_label: "y [mm]".into(),
         log_x: false,
         series: vec![
-            solid("leading wheelset", trace(&|k| h.states[k][l1] * 1e3)),
-            solid("trailing wheelset", trace(&|k| h.states[k][l2] * 1e3)),
-            target("steady curving, leading", steady_y.map(|y| y[0] * 1e3)),
-            target("steady curving, trailing", steady_y.map(|y| y[1] * 1e3)),
+            solid("leading wheelset", trace(&|k| h.states[k][l1] * 1e3), 0),
+            solid("trailing wheelset", trace(&|k| h.states[k][l2] * 1e3), 1),
+            target(
+                "steady curving, leading",
+                steady_y.map(|y| y[0] * 1e3),
+                Colour::Cycle(0),
+            ),
+            target(
+                "steady curving, trailing",
+                steady_y.map(|y| y[1] * 1e3),
+                Colour::Cycle(1),
+            ),
         ],
         columns: "time_s,lateral_mm".into(),
+        y_range: None,
+        note: None,
     };
     let steady_yq = steady
         .as_ref()
@@ -141,11 +155,13 @@ fn entry_run(
         y_label: "Y/Q".into(),
         log_x: false,
         series: vec![
-            solid("leading outer wheel", trace(&yq)),
-            target("steady curving", steady_yq),
-            target("Nadal limit of steady curving's flange contact", nadal),
+            solid("leading outer wheel", trace(&yq), 0),
+            target("steady curving", steady_yq, Colour::Cycle(0)),
+            limit("Nadal limit of steady curving's flange contact", nadal),
         ],
         columns: "time_s,y_over_q".into(),
+        y_range: None,
+        note: None,
     };
     let prudhomme = 10e3 + p / 3.0;
     let steady_sum = steady.as_ref().map(|s| s.wheelsets[0].sum_y_outward_n);
@@ -156,12 +172,18 @@ fn entry_run(
         y_label: "ΣY [kN]".into(),
         log_x: false,
         series: vec![
-            solid("leading axle", trace(&|k| sum_y(k, 0))),
-            solid("trailing axle", trace(&|k| sum_y(k, 1))),
-            target("steady curving, leading axle", steady_sum.map(|v| v * 1e-3)),
-            target("Prud'homme limit 10 kN + P/3", Some(prudhomme * 1e-3)),
+            solid("leading axle", trace(&|k| sum_y(k, 0)), 0),
+            solid("trailing axle", trace(&|k| sum_y(k, 1)), 1),
+            target(
+                "steady curving, leading axle",
+                steady_sum.map(|v| v * 1e-3),
+                Colour::Cycle(0),
+            ),
+            limit("Prud'homme limit 10 kN + P/3", Some(prudhomme * 1e-3)),
         ],
         columns: "time_s,sum_y_kn".into(),
+        y_range: None,
+        note: None,
     };
     let finite_max = |f: &dyn Fn(usize) -> f64| {
         (0..time.len())
@@ -186,22 +208,14 @@ fn entry_run(
     Ok((section, vec![lateral, quotient, forces]))
 }
 
-/// Steady curving's value `v` as a dashed line over the run's `duration_s` (none without it).
-fn target(label: &str, v: Option<f64>, duration_s: f64) -> Series {
-    Series {
-        label: label.into(),
-        points: v.map_or_else(Vec::new, |v| vec![(0.0, v), (duration_s, v)]),
-        dashed: true,
-        markers: false,
-    }
+/// A constant `v` (steady curving's value, a limit) as a line over the run's `duration_s` (none
+/// without it).
+fn constant(label: &str, v: Option<f64>, duration_s: f64, colour: Colour, line: Line) -> Series {
+    let points = v.map_or_else(Vec::new, |v| vec![(0.0, v), (duration_s, v)]);
+    Series::new(label, points, colour, line)
 }
 
-/// A solid line through `points`.
-fn solid(label: &str, points: Vec<(f64, f64)>) -> Series {
-    Series {
-        label: label.into(),
-        points,
-        dashed: false,
-        markers: false,
-    }
+/// A solid line through `points` in the palette's colour `k`.
+fn solid(label: &str, points: Vec<(f64, f64)>, k: usize) -> Series {
+    Series::new(label, points, Colour::Cycle(k), Line::Solid)
 }

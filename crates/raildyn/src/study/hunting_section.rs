@@ -5,7 +5,7 @@
 use crate::analysis::hunting::{self, Amplitude, RunSettings};
 use crate::analysis::simulation::{SimulationError, WheelsetRun, simulate_system};
 use crate::model::Model;
-use crate::study::figure::{Figure, Series};
+use crate::study::figure::{Colour, Figure, Line, Series};
 use crate::study::stability_report::{StabilityReport, StabilityRequest};
 use crate::vehicle::StabilityModel;
 use serde::Serialize;
@@ -102,20 +102,17 @@ pub fn hunting_section(
         y_label: "y [mm]".into(),
         log_x: false,
         series: vec![
-            Series {
-                label: "leading wheelset".into(),
-                points: trace(i1),
-                dashed: false,
-                markers: false,
-            },
-            Series {
-                label: "trailing wheelset".into(),
-                points: trace(i2),
-                dashed: true,
-                markers: false,
-            },
+            Series::new("leading wheelset", trace(i1), Colour::Cycle(0), Line::Solid),
+            Series::new(
+                "trailing wheelset",
+                trace(i2),
+                Colour::Cycle(1),
+                Line::Solid,
+            ),
         ],
         columns: "time_s,lateral_mm".into(),
+        y_range: None,
+        note: None,
     };
     Ok(Some((
         HuntingSection {
@@ -151,19 +148,19 @@ fn elastic_critical_speed(model: &Model) -> Option<f64> {
 /// `vc` (m/s) marked, and the elastic linearisation's `elastic_vc` where there is one.
 fn bifurcation_figure(runs: &[Amplitude], vc: f64, elastic_vc: Option<f64>) -> Figure {
     let top = runs.iter().map(|p| p.amplitude_m).fold(0.0f64, f64::max) * 1e3;
-    let mut marks = vec![Series {
-        label: "linear critical speed".into(),
-        points: vec![(vc, 0.0), (vc, top.max(1.0))],
-        dashed: true,
-        markers: false,
-    }];
+    let mut marks = vec![Series::new(
+        "linear critical speed",
+        vec![(vc, 0.0), (vc, top.max(1.0))],
+        Colour::Limit,
+        Line::Dashed,
+    )];
     if let Some(v) = elastic_vc {
-        marks.push(Series {
-            label: "linear critical speed, elastic contact".into(),
-            points: vec![(v, 0.0), (v, top.max(1.0))],
-            dashed: true,
-            markers: false,
-        });
+        marks.push(Series::new(
+            "linear critical speed, elastic contact",
+            vec![(v, 0.0), (v, top.max(1.0))],
+            Colour::Limit,
+            Line::Dotted,
+        ));
     }
     Figure {
         id: "hunting_bifurcation".into(),
@@ -178,17 +175,18 @@ fn bifurcation_figure(runs: &[Amplitude], vc: f64, elastic_vc: Option<f64>) -> F
         x_label: "V [m/s]".into(),
         y_label: "largest |y| of the last quarter [mm]".into(),
         log_x: false,
-        series: std::iter::once(Series {
-            label: "leading wheelset".into(),
-            points: runs
-                .iter()
+        series: std::iter::once(Series::new(
+            "leading wheelset",
+            runs.iter()
                 .map(|p| (p.speed_m_s, p.amplitude_m * 1e3))
                 .collect(),
-            dashed: false,
-            markers: false,
-        })
+            Colour::Cycle(0),
+            Line::Solid,
+        ))
         .chain(marks)
         .collect(),
         columns: "speed_m_s,amplitude_mm".into(),
+        y_range: None,
+        note: None,
     }
 }

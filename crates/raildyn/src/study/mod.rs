@@ -10,6 +10,7 @@ pub mod paper_profiles;
 pub mod paper_stability;
 pub mod profile_curving;
 pub mod report;
+mod report_figures;
 mod report_verdicts;
 pub mod stability_report;
 pub mod sweep;

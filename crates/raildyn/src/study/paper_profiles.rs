@@ -3,7 +3,7 @@
 //! flange takes the contact, at 1:20, 1:40 and 1:∞; with roll: the contact table's harmonic
 //! linearisation at 3 mm and the bogie's critical speed on it; the contact angle versus y at 1:40.
 
-use super::figure::Series;
+use super::figure::{Colour, Line, Series};
 use super::report::StudyError;
 use crate::config::{Config, Param};
 use crate::contact::ContactGeometry;
@@ -133,18 +133,8 @@ pub fn profile_section(cfg: &Config) -> Result<ProfileSection, StudyError> {
     Ok(ProfileSection {
         rows,
         contact_angle: vec![
-            Series {
-                label: "left wheel".into(),
-                points: left,
-                dashed: false,
-                markers: false,
-            },
-            Series {
-                label: "right wheel".into(),
-                points: right,
-                dashed: true,
-                markers: false,
-            },
+            Series::new("left wheel", left, Colour::Cycle(0), Line::Solid),
+            Series::new("right wheel", right, Colour::Cycle(1), Line::Dashed),
         ],
         jumps,
     })

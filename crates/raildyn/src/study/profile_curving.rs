@@ -4,7 +4,7 @@
 //! wheels' Y/Q against Nadal's limit of S1002's 70° flank, the axles' ΣY against Prud'homme's
 //! limit, and where the leading wheelset runs in flange contact.
 
-use super::figure::{Figure, Series};
+use super::figure::{Colour, Figure, Line, Series};
 use super::report::StudyError;
 use crate::analysis::curving::{self, CurveCase, CurvingResult};
 use crate::config::{Config, CreepLawName, Param, ParamValue};
@@ -80,28 +80,33 @@ fn along(cfg: &Config, beta: f64) -> Result<Vec<(f64, CurvingResult)>, StudyErro
     Ok(out)
 }
 
-/// One inclination's row and its series of the four figures (displacement, attack, Y/Q, ΣY).
+/// One inclination's row and its series of the four figures (displacement, attack, Y/Q, ΣY),
+/// in the palette's colour `colour` (one per inclination): the leading wheelset solid, the
+/// trailing dashed, the leading wheelset's flange contact a band under its line.
 fn inclination(
     results: &[(f64, CurvingResult)],
     name: &'static str,
+    colour: usize,
 ) -> (ProfileCurvingRow, [Vec<Series>; 4]) {
     let series = |label: &str, f: &dyn Fn(&CurvingResult) -> [f64; 2]| -> Vec<Series> {
         ["leading", "trailing"]
             .iter()
             .enumerate()
-            .map(|(i, w)| Series {
-                label: format!("{w} {label} {name}"),
-                points: results.iter().map(|(r, res)| (*r, f(res)[i])).collect(),
-                dashed: i == 1,
-                markers: false,
+            .map(|(i, w)| {
+                Series::new(
+                    format!("{w} {label} {name}"),
+                    results.iter().map(|(r, res)| (*r, f(res)[i])).collect(),
+                    Colour::Cycle(colour),
+                    if i == 1 { Line::Dashed } else { Line::Solid },
+                )
             })
             .collect()
     };
     // Outward: −y in a left-hand curve.
     let mut y = series("", &|r| r.wheelsets.each_ref().map(|w| -w.lateral_m * 1e3));
-    y.push(Series {
-        label: format!("leading in flange contact {name}"),
-        points: results
+    y.push(Series::new(
+        format!("leading in flange contact {name}"),
+        results
             .iter()
             .map(|(r, res)| {
                 let w = &res.wheelsets[0];
@@ -113,9 +118,9 @@ fn inclination(
                 (*r, v)
             })
             .collect(),
-        dashed: false,
-        markers: false,
-    });
+        Colour::Cycle(colour),
+        Line::Band,
+    ));
     let attack = series("", &|r| {
         r.wheelsets.each_ref().map(|w| w.angle_of_attack_rad * 1e3)
     });
@@ -180,23 +185,24 @@ pub fn profile_curving(cfg: &Config) -> Result<ProfileCurving, StudyError> {
     let mut sets: [Vec<Series>; 4] = Default::default();
     let mut rows = Vec::new();
     let mut prudhomme = 0.0;
-    for (name, beta) in [
+    for (colour, (name, beta)) in [
         ("1:20", (1.0f64 / 20.0).atan()),
         ("1:40", (1.0f64 / 40.0).atan()),
-    ] {
+    ]
+    .into_iter()
+    .enumerate()
+    {
         let results = along(&cfg, beta)?;
         prudhomme = results[0].1.wheelsets[0].prudhomme_limit_n;
-        let (row, series) = inclination(&results, name);
+        let (row, series) = inclination(&results, name, colour);
         rows.push(row);
         for (k, s) in series.into_iter().enumerate() {
             sets[k].extend(s);
         }
     }
-    let line = |label: &str, v: f64| Series {
-        label: label.into(),
-        points: radii().iter().map(|&r| (r, v)).collect(),
-        dashed: true,
-        markers: false,
+    let line = |label: &str, v: f64| {
+        let points = radii().iter().map(|&r| (r, v)).collect();
+        Series::new(label, points, Colour::Limit, Line::Dotted)
     };
     let [y, attack, mut yq, mut sumy] = sets;
     yq.push(line("Nadal limit, 70° flank", nadal_limit));
@@ -209,6 +215,8 @@ pub fn profile_curving(cfg: &Config) -> Result<ProfileCurving, StudyError> {
         log_x: true,
         series,
         columns: format!("curve_radius_m,{column}"),
+        y_range: None,
+        note: None,
     };
     Ok(ProfileCurving {
         law,

@@ -4,14 +4,14 @@
 //! Markdown, SVG/PNG and CSV, or a notebook) only lays it out; every label that names a
 //! parameter (W, β, γe) is taken from the configuration the study ran on.
 
-use super::figure::{Figure, Series, grouped};
-use super::paper_curving::{CurvingFigure, CurvingPoint, PAPER_BETAS_DEG, paper_figures};
+use super::figure::{Figure, grouped};
+use super::paper_curving::{PAPER_BETAS_DEG, paper_figures};
 use super::paper_profiles::{ProfileSection, profile_section};
 use super::paper_stability::{
-    PAPER_CONICITIES, StabilityCurve, StabilityPoint, TABLE1_BETA_RAD, TABLE1_VC_M_S,
-    critical_speed_vs_inclination,
+    PAPER_CONICITIES, StabilityPoint, TABLE1_BETA_RAD, TABLE1_VC_M_S, critical_speed_vs_inclination,
 };
 use super::profile_curving::{ProfileCurving, profile_curving};
+use super::report_figures::{curving_figures, figure, locus_figures, vc_series};
 use super::report_verdicts::verdicts;
 use crate::analysis::stability::{CriticalSpeed, StabilityError};
 use crate::config::{Config, ConfigError, Param};
@@ -86,6 +86,9 @@ pub struct ContactAtInclination {
     pub tread: String,
     /// Why the row is unusual, if it is.
     pub note: String,
+    /// Which part of the study the inclination is from: `Figures 5–9` (the paper's β in
+    /// degrees) or `Table 1` (its β in rad).
+    pub used_by: &'static str,
 }
 
 /// What the critical-speed search gave for one Table 1 cell.
@@ -174,13 +177,18 @@ const VC_RANGE_M_S: (f64, f64) = (0.1, 300.0);
 
 /// The constants at the paper's β and Table 1's.
 fn contact_rows(cfg: &Config) -> Result<Vec<ContactAtInclination>, StudyError> {
-    let betas: Vec<(f64, f64)> = PAPER_BETAS_DEG
+    // Each set ascending in β, the figures' first.
+    let mut figures: Vec<f64> = PAPER_BETAS_DEG.to_vec();
+    figures.sort_by(f64::total_cmp);
+    let mut table: Vec<f64> = TABLE1_BETA_RAD.to_vec();
+    table.sort_by(f64::total_cmp);
+    let betas: Vec<(f64, f64, &'static str)> = figures
         .iter()
-        .map(|d| (*d, d.to_radians()))
-        .chain(TABLE1_BETA_RAD.iter().map(|r| (r.to_degrees(), *r)))
+        .map(|d| (*d, d.to_radians(), "Figures 5–9"))
+        .chain(table.iter().map(|r| (r.to_degrees(), *r, "Table 1")))
         .collect();
     let mut rows = Vec::with_capacity(betas.len());
-    for (deg, rad) in betas {
+    for (deg, rad, used_by) in betas {
         let c = cfg.with(Param::TrackRailInclinationRad, rad)?;
         let k = model::two_arc(&c)?.constants();
         let mut note = Vec::new();
@@ -196,6 +204,7 @@ fn contact_rows(cfg: &Config) -> Result<Vec<ContactAtInclination>, StudyError> {
             tread: format!("{:?}", k.tread_shape).to_lowercase(),
             constants: k,
             note: note.join("; "),
+            used_by,
         });
     }
     Ok(rows)
@@ -225,212 +234,6 @@ fn table1(cfg: &Config, loads: &[f64; 2]) -> Vec<Table1Row> {
         .collect()
 }
 
-/// A quantity of a curving point with its legend name.
-type Quantity = (&'static str, fn(&CurvingPoint) -> f64);
-
-/// The curving figures' series: one per (quantity, β), the second quantity dashed.
-fn curving_series(fig: &CurvingFigure, pick: &[Quantity], scale: f64) -> Vec<Series> {
-    let mut out = Vec::new();
-    for (k, (name, f)) in pick.iter().enumerate() {
-        for s in &fig.series {
-            out.push(Series {
-                label: format!("{name} β={:.0}°", s.beta_deg),
-                points: s.points.iter().map(|p| (p.x, f(p) * scale)).collect(),
-                dashed: k > 0,
-                markers: false,
-            });
-        }
-    }
-    out
-}
-
-/// The critical speed per β of each conicity at one load: a gap where the wheelset is unstable at
-/// any speed, marked by crosses on the β axis — a marker series after the lines, one per
-/// conicity in the same order (so in its colour), the first labelled.
-fn vc_series(curves: &[StabilityCurve], load: f64) -> Vec<Series> {
-    let mut lines = Vec::new();
-    let mut marks = Vec::new();
-    for c in curves.iter().filter(|c| c.load_kg == load) {
-        let mut unstable = Vec::new();
-        let points = c
-            .points
-            .iter()
-            .map(|p| {
-                let v = match p.critical {
-                    Some(cs) if cs.unstable_from_start => {
-                        unstable.push((p.beta_rad, 0.0));
-                        f64::NAN
-                    }
-                    Some(cs) => cs.critical_speed_m_s.unwrap_or(f64::NAN),
-                    None => f64::NAN,
-                };
-                (p.beta_rad, v)
-            })
-            .collect();
-        lines.push(Series {
-            dashed: false,
-            markers: false,
-            label: format!("γe={}", c.equivalent_conicity),
-            points,
-        });
-        marks.push(Series {
-            label: format!("γe={}: unstable at any speed", c.equivalent_conicity),
-            points: unstable,
-            dashed: false,
-            markers: true,
-        });
-    }
-    if marks.iter().all(|m| m.points.is_empty()) {
-        return lines;
-    }
-    lines.extend(marks);
-    lines
-}
-
-fn figure(
-    id: &str,
-    title: String,
-    x: &str,
-    y: &str,
-    log_x: bool,
-    series: Vec<Series>,
-    columns: &str,
-) -> Figure {
-    Figure {
-        id: id.into(),
-        title,
-        x_label: x.into(),
-        y_label: y.into(),
-        log_x,
-        series,
-        columns: columns.into(),
-    }
-}
-
-/// Figures 5–9 from the curving sweeps.
-fn curving_figures(figs: &[CurvingFigure]) -> Vec<Figure> {
-    let (f5, f6, f7) = (&figs[0], &figs[1], &figs[2]);
-    let y11: Quantity = ("y*11", |p| p.y_star_leading_outward_m);
-    let y12: Quantity = ("y*12", |p| p.y_star_trailing_outward_m);
-    let a11: Quantity = ("α11", |p| p.yaw_leading_rad);
-    let a12: Quantity = ("α12", |p| p.yaw_trailing_rad);
-    vec![
-        figure(
-            "fig5",
-            "Figure 5: y*11, y*12 versus Rc".into(),
-            "Rc [m]",
-            "y* outward [mm]",
-            false,
-            curving_series(f5, &[y11, y12], 1e3),
-            "curve_radius_m,y_star_outward_mm",
-        ),
-        figure(
-            "fig6",
-            "Figure 6: y*11 versus Kx (Rc = 500 m)".into(),
-            "Kx [N/m]",
-            "y*11 outward [mm]",
-            true,
-            curving_series(f6, &[y11], 1e3),
-            "primary_longitudinal_stiffness_n_m,y_star_outward_mm",
-        ),
-        figure(
-            "fig7",
-            "Figure 7: y*11 versus γe (Rc = 500 m)".into(),
-            "γe [-]",
-            "y*11 outward [mm]",
-            false,
-            curving_series(f7, &[y11], 1e3),
-            "equivalent_conicity,y_star_outward_mm",
-        ),
-        figure(
-            "fig7y",
-            "Figure 7 as displacements: y11 versus γe (Rc = 500 m), held at the flange".into(),
-            "γe [-]",
-            "y11 outward [mm]",
-            false,
-            curving_series(f7, &[("y11", |p| p.y_leading_outward_m)], 1e3),
-            "equivalent_conicity,y_outward_mm",
-        ),
-        figure(
-            "fig8",
-            "Figure 8: α11 versus Kx (Rc = 500 m)".into(),
-            "Kx [N/m]",
-            "α11 [mrad]",
-            true,
-            curving_series(f6, &[a11], 1e3),
-            "primary_longitudinal_stiffness_n_m,yaw_mrad",
-        ),
-        figure(
-            "fig9",
-            "Figure 9: α11, α12 versus Rc".into(),
-            "Rc [m]",
-            "yaw [mrad]",
-            false,
-            curving_series(f5, &[a11, a12], 1e3),
-            "curve_radius_m,yaw_mrad",
-        ),
-    ]
-}
-
-/// The free wheelset's least-damped eigenvalue over 1–60 m/s: its real part (1/s) and, in a
-/// figure of its own, its frequency (Hz), the critical speed marked in both.
-fn locus_figures(
-    free: &crate::vehicle::linear::LinearSystem,
-    critical_m_s: Option<f64>,
-) -> Result<[Figure; 2], StudyError> {
-    let speeds: Vec<f64> = (0..40).map(|i| 1.0 * 60f64.powf(i as f64 / 39.0)).collect();
-    let locus = free.root_locus(&speeds)?;
-    let lead: Vec<(f64, f64)> = locus.iter().map(|(v, ev)| (*v, ev[0].0)).collect();
-    let freq: Vec<(f64, f64)> = locus
-        .iter()
-        .map(|(v, ev)| (*v, ev[0].1.abs() / (2.0 * std::f64::consts::PI)))
-        .collect();
-    let line = |label: &str, points| Series {
-        label: label.into(),
-        points,
-        dashed: false,
-        markers: false,
-    };
-    // The critical speed as a vertical dashed line over the curve's range.
-    let mark = |pts: &[(f64, f64)]| -> Option<Series> {
-        let v = critical_m_s?;
-        let lo = pts.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-        let hi = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-        Some(Series {
-            label: format!("Vc = {v:.2} m/s"),
-            points: vec![(v, lo), (v, hi)],
-            dashed: true,
-            markers: false,
-        })
-    };
-    let re_series: Vec<Series> = std::iter::once(line("Re λ", lead.clone()))
-        .chain(mark(&lead))
-        .collect();
-    let f_series: Vec<Series> = std::iter::once(line("f", freq.clone()))
-        .chain(mark(&freq))
-        .collect();
-    Ok([
-        figure(
-            "locus",
-            "Free wheelset: real part of the least-damped eigenvalue versus V".into(),
-            "V [m/s]",
-            "Re λ [1/s]",
-            true,
-            re_series,
-            "speed_m_s,re_per_s",
-        ),
-        figure(
-            "locus_frequency",
-            "Free wheelset: frequency of the least-damped eigenvalue versus V".into(),
-            "V [m/s]",
-            "f [Hz]",
-            true,
-            f_series,
-            "speed_m_s,frequency_hz",
-        ),
-    ])
-}
-
 /// The paper's study on `cfg`: Figures 5–9 (curving), 10–11 and Table 1 (the free wheelset's
 /// critical speed versus β, unloaded and at the config's load), the root locus, the profile
 /// section, and the verdicts.
@@ -456,10 +259,10 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
     let profiles = profile_section(cfg)?;
     let profile_curving = profile_curving(cfg)?;
 
-    let mut figures = curving_figures(&curving);
+    let mut figures = curving_figures(&curving, cfg.contact.flangeway_clearance_m);
     figures.push(figure(
         "fig10",
-        "Figure 10: free wheelset Vc versus β (W = 0; × on the axis: unstable at any speed)".into(),
+        "Figure 10: free wheelset Vc versus β (W = 0; × below 0: unstable at any speed)".into(),
         "β [rad]",
         "Vc [m/s]",
         false,
@@ -528,6 +331,7 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::study::figure::{Line, Series};
 
     /// The labels come from the configuration the study ran on: at W = 10 000 kg Figure 11 and
     /// the loaded column of Table 1 are at that load (the paper's 17 000 kg is its default).
@@ -548,19 +352,19 @@ mod tests {
         // entry (3).
         assert_eq!(s.figures.len(), 20);
         assert!(s.hunting.is_some());
-        // Where the wheelset is unstable at any speed Figure 10 has a gap, marked on the axis.
+        // Where the wheelset is unstable at any speed Figure 10 has a gap, marked below 0.
         let fig10 = s.figures.iter().find(|f| f.id == "fig10").unwrap();
         assert!(
             fig10
                 .series
                 .iter()
-                .any(|f| f.markers && !f.points.is_empty())
+                .any(|f| f.line == Line::Markers && !f.points.is_empty())
         );
         assert!(
             fig10
                 .series
                 .iter()
-                .filter(|f| !f.markers)
+                .filter(|f| f.line != Line::Markers)
                 .all(|f| f.points.iter().all(|p| p.1 != 0.0))
         );
         assert_eq!(s.profile_curving.law, "polach");
@@ -577,5 +381,62 @@ mod tests {
         // report`; 18.89 m/s at 17 000 kg): raildyn's own earlier output.
         let vc = s.free_wheelset.critical_speed_m_s.unwrap();
         assert!((vc - 14.47).abs() < 0.005, "{vc}");
+    }
+
+    /// Figures an engineer reads: within a figure no two curves are drawn alike (the trailing
+    /// wheelsets of 1:20 and 1:40 were both red dashed, steady curving and the Nadal limit both
+    /// blue dashed); Fig. 9 is drawn over the tread's range with the flange's points named; the
+    /// contact table's rows are grouped by the part of the study they serve, each group sorted.
+    #[test]
+    fn issue_40_item_13_figures_and_the_contact_table_read_apart() {
+        let s = paper_study(&Config::default()).unwrap();
+        for f in &s.figures {
+            let drawn: Vec<&Series> = f
+                .series
+                .iter()
+                .filter(|c| c.line != Line::Markers && !c.points.is_empty())
+                .collect();
+            for (i, a) in drawn.iter().enumerate() {
+                for b in &drawn[i + 1..] {
+                    assert!(
+                        (a.colour, a.line) != (b.colour, b.line),
+                        "{}: {} and {} drawn alike",
+                        f.id,
+                        a.label,
+                        b.label
+                    );
+                }
+            }
+        }
+        let fig9 = s.figures.iter().find(|f| f.id == "fig9").unwrap();
+        let (lo, hi) = fig9.y_range.unwrap();
+        // The tread's yaw angles are tenths of a mrad; α11 at 200 m, at the flange, −9.5 mrad
+        // (raildyn's own output, fig9.csv).
+        assert!(lo > -1.0 && hi < 1.5, "{lo} … {hi}");
+        assert!(
+            fig9.note
+                .as_deref()
+                .unwrap()
+                .starts_with("off scale: at the flange, Rc ≤")
+        );
+        let sets: Vec<&str> = s.contact.iter().map(|r| r.used_by).collect();
+        assert_eq!(
+            sets.iter().filter(|u| **u == "Figures 5–9").count(),
+            PAPER_BETAS_DEG.len()
+        );
+        let groups = sets.windows(2).filter(|w| w[0] != w[1]).count();
+        assert_eq!(groups, 1, "{sets:?}");
+        for w in s
+            .contact
+            .windows(2)
+            .filter(|w| w[0].used_by == w[1].used_by)
+        {
+            assert!(
+                w[0].beta_rad < w[1].beta_rad,
+                "{} after {}",
+                w[1].beta_rad,
+                w[0].beta_rad
+            );
+        }
     }
 }

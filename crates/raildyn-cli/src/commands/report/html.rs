@@ -7,7 +7,7 @@ use super::{
 use raildyn::study::report::PaperStudy;
 use std::fmt::Write as _;
 
-const HEAD: &str = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>raildyn report</title>\n<style>body{font-family:sans-serif;max-width:960px;margin:auto;padding:1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 6px;font-size:13px}.wide{overflow-x:auto}svg{max-width:100%;height:auto}.holds{color:#1a7f37}.partial{color:#9a6700}.contradicted{color:#c62828}.stamp{color:#555;font-size:13px}pre{background:#f6f6f6;padding:8px;font-size:12px;overflow-x:auto}nav ul{columns:2}h2 a.anchor{color:#bbb;text-decoration:none;margin-left:.3em}</style>\n</head>\n<body>\n<h1>raildyn: the paper's study recomputed</h1>\n";
+const HEAD: &str = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>raildyn report</title>\n<style>body{font-family:sans-serif;max-width:960px;margin:auto;padding:1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 6px;font-size:13px}.wide{overflow-x:auto}td.text{min-width:10em}svg{max-width:100%;height:auto}.holds{color:#1a7f37}.partial{color:#9a6700}.contradicted{color:#c62828}.stamp{color:#555;font-size:13px}pre{background:#f6f6f6;padding:8px;font-size:12px;overflow-x:auto}nav ul{columns:2}h2 a.anchor{color:#bbb;text-decoration:none;margin-left:.3em}</style>\n</head>\n<body>\n<h1>raildyn: the paper's study recomputed</h1>\n";
 
 fn verdicts(s: &mut String, study: &PaperStudy) {
     s.push_str("<h2>The paper's claims</h2>\n<table>\n<tr><th>Figure</th><th>Claim</th><th>Verdict</th><th>raildyn</th></tr>\n");
@@ -19,7 +19,7 @@ fn verdicts(s: &mut String, study: &PaperStudy) {
         };
         let _ = writeln!(
             s,
-            "<tr><td>{}</td><td>{}</td><td class=\"{class}\">{}</td><td>{}</td></tr>",
+            "<tr><td>{}</td><td class=\"text\">{}</td><td class=\"{class} text\">{}</td><td class=\"text\">{}</td></tr>",
             v.figure,
             esc(v.claim),
             v.verdict,
@@ -30,11 +30,19 @@ fn verdicts(s: &mut String, study: &PaperStudy) {
 
 fn contact(s: &mut String, study: &PaperStudy) {
     s.push_str("</table>\n<h2>Contact geometry per rail inclination</h2>\n<p>R from eq. (4) at γe of the model; R &lt; 0 is a convex tread. Data: <a href=\"contact.csv\">contact.csv</a>.</p>\n<table>\n<tr><th>β [°]</th><th>β [rad]</th><th>δ'0 [rad]</th><th>R [m]</th><th>Γ [rad/m]</th><th>γe</th><th>tread</th><th>note</th></tr>\n");
+    let mut set = "";
     for r in &study.contact {
+        if r.used_by != set {
+            set = r.used_by;
+            let _ = writeln!(
+                s,
+                "<tr><th colspan=\"8\">the inclinations of {set}</th></tr>"
+            );
+        }
         let k = &r.constants;
         let _ = writeln!(
             s,
-            "<tr><td>{:.2}</td><td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:.3}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td>{:.2}</td><td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:.4}</td><td>{:.3}</td><td>{}</td><td class=\"text\">{}</td></tr>",
             r.beta_deg,
             r.beta_rad,
             k.effective_contact_angle_rad,

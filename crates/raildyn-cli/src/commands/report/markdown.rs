@@ -32,7 +32,12 @@ pub fn page(study: &PaperStudy, stamp: &str) -> String {
         );
     }
     s.push_str("\n## Contact geometry per rail inclination\n\n| β [°] | β [rad] | δ'0 [rad] | R [m] | Γ [rad/m] | γe | tread | note |\n|---|---|---|---|---|---|---|---|\n");
+    let mut set = "";
     for r in &study.contact {
+        if r.used_by != set {
+            set = r.used_by;
+            let _ = writeln!(s, "| **the inclinations of {set}** | | | | | | | |");
+        }
         let k = &r.constants;
         let _ = writeln!(
             s,

@@ -112,13 +112,13 @@ fn write_figures(dir: &Path, figures: &[Figure]) -> anyhow::Result<Vec<String>> 
 /// contact.csv and table1.csv.
 fn write_tables(dir: &Path, study: &PaperStudy) -> anyhow::Result<()> {
     let mut rows = String::from(
-        "beta_deg,beta_rad,effective_contact_angle_rad,wheel_transverse_radius_m,roll_coefficient,equivalent_conicity,tread_shape,note\n",
+        "beta_deg,beta_rad,effective_contact_angle_rad,wheel_transverse_radius_m,roll_coefficient,equivalent_conicity,tread_shape,note,used_by\n",
     );
     for r in &study.contact {
         let k = &r.constants;
         let _ = writeln!(
             rows,
-            "{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{}",
             r.beta_deg,
             r.beta_rad,
             k.effective_contact_angle_rad,
@@ -126,7 +126,8 @@ fn write_tables(dir: &Path, study: &PaperStudy) -> anyhow::Result<()> {
             k.roll_coefficient,
             k.equivalent_conicity,
             r.tread,
-            r.note
+            r.note,
+            r.used_by
         );
     }
     write_file(dir, "contact.csv", &rows)?;
