@@ -41,7 +41,7 @@ fn exact_table_201_points(b: Bencher, yaw: f64) {
 /// (±10 mm at 0.1 mm). Target < 5 ms.
 #[divan::bench(sample_count = 20)]
 fn profile_table_201_shifts(b: Bencher) {
-    use raildyn::contact::profile_wheelset::ContactTable;
+    use raildyn::contact::rigid_profile::wheelset::ContactTable;
     let cfg = raildyn::config::load(None, &["track.rail_inclination_rad=\"1:40\"".into()]).unwrap();
     let ws = raildyn::model::profile_wheelset(&cfg).unwrap();
     let ys = symmetric_grid(0.010, 0.0001).unwrap();

@@ -61,7 +61,7 @@ fn assert_settles_on(radius: f64, widening: f64, table: bool) {
         // The irregularity is the track built wider: the time domain on that geometry (no
         // irregularity) ends in the same state, to the strip grid's accuracy rather than the
         // integrator's tolerance: each track's strip points are chosen for its own rail
-        // placement (`contact::strip_grid`; raildyn's own figure, 2026-12-17: 2.3e-8 m apart).
+        // placement (`contact::elastic::grid`; raildyn's own figure, 2026-12-17: 2.3e-8 m apart).
         let built = TrackInput {
             layout: Some(&layout),
             alignment: None,

@@ -56,7 +56,7 @@ fn delta_r_and_conicity_from_the_uic519_profiles() {
     // profiles.md: Δr from the profiles reproduces the tables exactly for B and H away from
     // flange contact, not for A and I (±0.5 µm ripple); the conicity stays inside the Annex F band
     // for E1, E2, E4, and E3 leaves it at 2.6–2.9 mm (a two-point tie at y = 2.5 mm).
-    use raildyn::contact::profile_search::delta_r;
+    use raildyn::contact::rigid_profile::search::delta_r;
     let rail = profile("SUIC519A.dat");
     for (case, wheel) in [
         ("E1", "RUIC519A.dat"),
@@ -116,7 +116,7 @@ fn delta_r_and_conicity_from_the_uic519_profiles() {
 /// plus the rolling-radius difference of the wheels at the tape circle (`r_L − r_R`, mm): the
 /// Annex E set-up with different profiles or diameters left and right.
 fn asymmetric_delta_r(left: &str, right: &str, radius_difference_mm: f64) -> DeltaR {
-    use raildyn::contact::profile_search::contact;
+    use raildyn::contact::rigid_profile::search::contact;
     let rail = profile("SUIC519A.dat");
     let (l, r) = (profile(left), profile(right));
     let pts: Vec<(f64, f64)> = (-70..=70)

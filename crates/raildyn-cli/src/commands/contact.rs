@@ -4,7 +4,7 @@ use super::load_config;
 use crate::UsageError;
 use crate::output::{Format, Num, Table, emit};
 use raildyn::config::{Config, ContactModel};
-use raildyn::contact::profile_wheelset::ContactTable;
+use raildyn::contact::rigid_profile::wheelset::ContactTable;
 use raildyn::contact::{
     ContactError, ContactGeometry, ContactRow, TreadShape, TwoArcConstants, contact_table,
     symmetric_grid,

@@ -13,28 +13,14 @@
 pub mod conical;
 pub mod conicity;
 pub mod elastic;
-mod elastic_interval;
-mod elastic_patches;
-mod elastic_strips;
-mod elastic_table;
-mod elastic_valleys;
 pub mod flange;
-mod profile_gap;
-mod profile_roll;
-pub mod profile_search;
-pub mod profile_table;
-pub mod profile_wheelset;
-mod strip_dry;
-pub mod strip_grid;
-pub mod strip_stiffness;
+pub mod rigid_profile;
 pub mod two_arc;
-pub mod two_arc_exact;
-pub mod two_arc_linear;
 
 pub use conical::Conical;
+pub use two_arc::exact::TwoArcExact;
+pub use two_arc::linear::TwoArcLinear;
 pub use two_arc::{TreadShape, TwoArc, TwoArcConstants};
-pub use two_arc_exact::TwoArcExact;
-pub use two_arc_linear::TwoArcLinear;
 
 use crate::invalid::InvalidInput;
 use serde::Serialize;

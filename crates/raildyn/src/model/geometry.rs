@@ -5,7 +5,7 @@
 use super::ModelError;
 use crate::config::{Config, ContactModel};
 use crate::contact::elastic::{ElasticProfileContact, StripStiffness};
-use crate::contact::profile_wheelset::{ContactTable, ProfileWheelset, WheelOnRail};
+use crate::contact::rigid_profile::wheelset::{ContactTable, ProfileWheelset, WheelOnRail};
 use crate::contact::{
     Conical, ContactError, ContactGeometry, TreadShape, TwoArc, TwoArcConstants, TwoArcExact,
     TwoArcLinear,

@@ -1,5 +1,5 @@
 //! Where a profile's curvature steps: the junctions of its arcs (used by the elastic contact's
-//! strip stiffness, `contact::elastic_strips`).
+//! strip stiffness, `contact::elastic::strips`).
 
 use super::Profile;
 

@@ -105,8 +105,9 @@ fn entry_run(
         time.iter().enumerate().map(|(k, t)| (*t, f(k))).collect()
     };
     // A colour per wheelset (axle), the steady value dashed in its colour, limits dotted.
-    let target =
-        |label: &str, v: Option<f64>, colour| constant(label, v, duration_s, colour, Line::Dashed);
+    let target = |label: &str, v: Option<f64>, k| {
+        constant(label, v, duration_s, Colour::Cycle(k), Line::Dashed)
+    };
     let limit =
         |label: &str, v: Option<f64>| constant(label, v, duration_s, Colour::Limit, Line::Dotted);
     use crate::analysis::simulation::wheel_column::{RIGHT_Y_OVER_Q, SUM_Y};
@@ -115,76 +116,59 @@ fn entry_run(
     let yq = |k: usize| h.wheel_forces[k][RIGHT_Y_OVER_Q];
     let sum_y = |k: usize, axle: usize| -h.wheel_forces[k][WHEEL_COLUMNS * axle + SUM_Y] * 1e-3;
     let title = format!("R = {RADIUS_M:.0} m, V = {speed} m/s");
+    let figure = |id, what, y_label, series, columns| {
+        entry_figure(&title, [id, what, y_label, columns], series)
+    };
     let steady_y = steady
         .as_ref()
         .map(|s| [s.wheelsets[0].lateral_m, s.wheelsets[1].lateral_m]);
-    let lateral = Figure {
-        id: "curve_entry_lateral".into(),
-        title: format!("Curve entry ({title}): wheelset y"),
-        x_label: "t [s]".into(),
-        y_label: "y [mm]".into(),
-        log_x: false,
-        series: vec![
+    let lateral = figure(
+        "curve_entry_lateral",
+        "wheelset y",
+        "y [mm]",
+        vec![
             solid("leading wheelset", trace(&|k| h.states[k][l1] * 1e3), 0),
             solid("trailing wheelset", trace(&|k| h.states[k][l2] * 1e3), 1),
-            target(
-                "steady curving, leading",
-                steady_y.map(|y| y[0] * 1e3),
-                Colour::Cycle(0),
-            ),
-            target(
-                "steady curving, trailing",
-                steady_y.map(|y| y[1] * 1e3),
-                Colour::Cycle(1),
-            ),
+            target("steady curving, leading", steady_y.map(|y| y[0] * 1e3), 0),
+            target("steady curving, trailing", steady_y.map(|y| y[1] * 1e3), 1),
         ],
-        columns: "time_s,lateral_mm".into(),
-        y_range: None,
-        note: None,
-    };
+        "time_s,lateral_mm",
+    );
     let steady_yq = steady
         .as_ref()
         .map(|s| s.wheelsets[0].wheels[outer].y_over_q);
     let nadal = steady
         .as_ref()
         .and_then(|s| s.wheelsets[0].wheels[outer].nadal_limit);
-    let quotient = Figure {
-        id: "curve_entry_y_over_q".into(),
-        title: format!("Curve entry ({title}): Y/Q of the leading outer wheel"),
-        x_label: "t [s]".into(),
-        y_label: "Y/Q".into(),
-        log_x: false,
-        series: vec![
+    let quotient = figure(
+        "curve_entry_y_over_q",
+        "Y/Q of the leading outer wheel",
+        "Y/Q",
+        vec![
             solid("leading outer wheel", trace(&yq), 0),
-            target("steady curving", steady_yq, Colour::Cycle(0)),
+            target("steady curving", steady_yq, 0),
             limit("Nadal limit of steady curving's flange contact", nadal),
         ],
-        columns: "time_s,y_over_q".into(),
-        y_range: None,
-        note: None,
-    };
+        "time_s,y_over_q",
+    );
     let prudhomme = 10e3 + p / 3.0;
     let steady_sum = steady.as_ref().map(|s| s.wheelsets[0].sum_y_outward_n);
-    let forces = Figure {
-        id: "curve_entry_sum_y".into(),
-        title: format!("Curve entry ({title}): ΣY outward per axle"),
-        x_label: "t [s]".into(),
-        y_label: "ΣY [kN]".into(),
-        log_x: false,
-        series: vec![
+    let forces = figure(
+        "curve_entry_sum_y",
+        "ΣY outward per axle",
+        "ΣY [kN]",
+        vec![
             solid("leading axle", trace(&|k| sum_y(k, 0)), 0),
             solid("trailing axle", trace(&|k| sum_y(k, 1)), 1),
             target(
                 "steady curving, leading axle",
                 steady_sum.map(|v| v * 1e-3),
-                Colour::Cycle(0),
+                0,
             ),
             limit("Prud'homme limit 10 kN + P/3", Some(prudhomme * 1e-3)),
         ],
-        columns: "time_s,sum_y_kn".into(),
-        y_range: None,
-        note: None,
-    };
+        "time_s,sum_y_kn",
+    );
     let finite_max = |f: &dyn Fn(usize) -> f64| {
         (0..time.len())
             .map(f)
@@ -206,6 +190,25 @@ fn entry_run(
         prudhomme_limit_n: prudhomme,
     };
     Ok((section, vec![lateral, quotient, forces]))
+}
+
+/// A figure of the run against time: `[id, what it shows, y label, columns]` and its series.
+fn entry_figure(
+    title: &str,
+    [id, what, y_label, columns]: [&str; 4],
+    series: Vec<Series>,
+) -> Figure {
+    Figure {
+        id: id.into(),
+        title: format!("Curve entry ({title}): {what}"),
+        x_label: "t [s]".into(),
+        y_label: y_label.into(),
+        log_x: false,
+        series,
+        columns: columns.into(),
+        y_range: None,
+        note: None,
+    }
 }
 
 /// A constant `v` (steady curving's value, a limit) as a line over the run's `duration_s` (none

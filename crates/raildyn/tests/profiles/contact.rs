@@ -24,7 +24,7 @@ fn s1002_on_60e1_placement_and_conicity() {
         ("1:inf", 0.0),
     ] {
         let rail = uic60_profile(beta).unwrap();
-        let (pts, flange_from) = raildyn::contact::profile_search::no_roll_delta_r(
+        let (pts, flange_from) = raildyn::contact::rigid_profile::search::no_roll_delta_r(
             &wheel, &rail, 1.435, 1.360, 80, 1e-4,
         )
         .unwrap();
@@ -41,7 +41,7 @@ fn s1002_on_60e1_placement_and_conicity() {
 fn profile_search_reproduces_the_exact_two_arc_contact() {
     // The two-arc pair of the foundation sampled as profiles: the profile search with roll must
     // give the analytic exact solution (issue 3: 1e-6 m / 1e-5 rad over the tread).
-    use raildyn::contact::profile_wheelset::{ContactTable, ProfileWheelset};
+    use raildyn::contact::rigid_profile::wheelset::{ContactTable, ProfileWheelset};
     use raildyn::contact::{ContactGeometry, TwoArc, TwoArcExact};
     let (r0, e0, rp, delta0) = (0.45, 0.75, 0.3, 0.1f64);
     let arc = TwoArc::from_conicity(r0, e0, rp, delta0, 0.2).unwrap();
@@ -453,7 +453,7 @@ proptest! {
     ) {
         use raildyn::contact::ContactGeometry;
         use std::sync::OnceLock;
-        static TABLE: OnceLock<raildyn::contact::profile_wheelset::ContactTable> = OnceLock::new();
+        static TABLE: OnceLock<raildyn::contact::rigid_profile::wheelset::ContactTable> = OnceLock::new();
         let table = TABLE.get_or_init(|| {
             let c = raildyn::config::load(None, &["contact.model=\"profiles\"".into(), "track.rail_inclination_rad=\"1:40\"".into()]).unwrap();
             raildyn::model::profile_table(&c).unwrap()

@@ -1,4 +1,4 @@
-//! Building a node of the elastic contact's table (`contact::elastic_table`): the rigid roll at
+//! Building a node of the elastic contact's table (`contact::elastic::table`): the rigid roll at
 //! the node, the gap's basins at that roll and at the derivative layer's, each basin's samples
 //! over the depth.
 
@@ -6,9 +6,9 @@ use super::{
     Basin, Context, DEPTH_MAX_M, DEPTHS, MATCH_GAP_M, MAX_BASINS, Node, ROLL_STEP_RAD, Sample,
     pose_at,
 };
-use crate::contact::elastic_interval::Interval;
-use crate::contact::elastic_strips::{Piece, StripPoint, WheelPose};
-use crate::contact::profile_wheelset::ProfileWheelset;
+use crate::contact::elastic::interval::Interval;
+use crate::contact::elastic::strips::{Piece, StripPoint, WheelPose};
+use crate::contact::rigid_profile::wheelset::ProfileWheelset;
 
 /// A node's layer: the points at one roll, and their basins.
 struct Layer {

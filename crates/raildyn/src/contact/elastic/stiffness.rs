@@ -7,7 +7,7 @@
 //! `c = (3/4)·K(A, B)·√B`. Scaling both curvatures by λ scales K by `λ^{−1/2}`, so that c depends
 //! on the ratio `r = B/A` alone: `c(r) = (3/4)·K(1, r)·√r`.
 
-use super::ContactError;
+use crate::contact::ContactError;
 
 /// The lateral relative curvature of a strip is taken no smaller than this times its rolling
 /// one (conformal contact): the strip stiffness `c(r)` falls only logarithmically as `r → 0`

@@ -12,7 +12,10 @@
 //! `γe = K/(1 − R'·κ)`, and its inverse (the nomenclature's `R = f(β, δ0, γe, e0, r0)`) is
 //! `κ = (1 − K/γe)/R'`, which has no pole. In terms of `R` the pole sits at `γe = K`.
 
-use super::{ContactError, ContactGeometry};
+pub mod exact;
+pub mod linear;
+
+use crate::contact::{ContactError, ContactGeometry};
 use crate::invalid::InvalidInput;
 use serde::Serialize;
 

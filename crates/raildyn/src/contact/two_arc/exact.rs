@@ -18,7 +18,7 @@
 //! `(z, ψ)` whose Jacobian follows from the envelope theorem. With `α = 0` this reduces to the
 //! planar conditions (A.11)–(A.16).
 
-use super::{
+use crate::contact::{
     ContactCurvatures, ContactError, ContactGeometry, TwoArc, TwoArcLinear, WheelContact,
     WheelsetContact, check_input,
 };

@@ -1,4 +1,4 @@
-//! The dry test of the elastic contact's strips (`contact::elastic_strips`, docs/model.md
+//! The dry test of the elastic contact's strips (`contact::elastic::strips`, docs/model.md
 //! §12.2): which stretches of a wheel's strip points may touch the rail at a pose, so that the
 //! others are not evaluated.
 //!
@@ -9,7 +9,7 @@
 //! range holds the sub-blocks that may be wet and the dry point on either side, so that the
 //! cubic of every interval reaching a wet point is built from evaluated points.
 
-use super::elastic_strips::WheelPose;
+use super::strips::WheelPose;
 use crate::profile::Profile;
 
 /// Points per block of the dry test.
@@ -169,8 +169,8 @@ impl DryTest {
 
 #[cfg(test)]
 mod tests {
+    use crate::contact::elastic::strips::{WheelStrips, pose_on_rigid};
     use crate::contact::elastic::tests_support::s1002_on_60e1_1_40;
-    use crate::contact::elastic_strips::{WheelStrips, pose_on_rigid};
 
     /// The dry test is a bound, not an estimate: over S1002/60E1 at 1:40 (both wheels, lateral
     /// shifts −10…10 mm, the rigid contact's roll ±4 mrad, the wheel sunk 0–0.3 mm below the

@@ -1,8 +1,8 @@
-//! A wheel's contact patches in the elastic contact ([`super::elastic`]): each patch's contact,
+//! A wheel's contact patches in the elastic contact ([`crate::contact::elastic`]): each patch's contact,
 //! load and extent, and a wheel's set of them with the weights of the cuts between them.
 
-use super::WheelContact;
-use super::elastic::MAX_PATCHES;
+use super::MAX_PATCHES;
+use crate::contact::WheelContact;
 use serde::Serialize;
 
 /// One contact patch of a wheel.
@@ -15,7 +15,7 @@ pub struct Patch {
     /// The contact there: rolling radius, lateral and longitudinal position, the direction of
     /// the patch's resultant normal force as its contact angle, and the curvatures for Hertz:
     /// the load-weighted means of A and B over the patch's strips (B no smaller than
-    /// [`MIN_CURVATURE_RATIO`](super::elastic::MIN_CURVATURE_RATIO)·A), as the wheel's
+    /// [`MIN_CURVATURE_RATIO`](super::MIN_CURVATURE_RATIO)·A), as the wheel's
     /// rolling curvature (the rail's zero) and the wheel's lateral curvature at the point with
     /// the rail's the rest of 2B.
     pub contact: WheelContact,

@@ -10,12 +10,12 @@
 //! the rail's over every stretch the wheel can lie on stay within the tolerance: the rail's
 //! stretches under the wheel's for lateral shifts up to [`PARTNER_WINDOW_M`] either way. The
 //! steps of the rail's curvature (where its arcs meet) move with the pose: the strips split an
-//! interval there at run time (`elastic_strips`), so the rail's test splits its stretches there
+//! interval there at run time (`elastic::strips`), so the rail's test splits its stretches there
 //! too. The points are a subset of the fixed [`STRIP_M`] grid: fixed along the wheel, so that
 //! the contact stays continuous in the pose.
 
-use super::elastic_interval::hermite;
-pub use super::elastic_strips::STRIP_M;
+use super::interval::hermite;
+pub use super::strips::STRIP_M;
 use crate::profile::Profile;
 
 /// The longest interval between two strip points, in steps of [`STRIP_M`]: 2, 0.4 mm. Longer
@@ -131,16 +131,16 @@ pub(super) fn points(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::contact::elastic::interval::Interval;
+    use crate::contact::elastic::strips::{ElasticScratch, WheelPose, WheelStrips};
     use crate::contact::elastic::tests_support::{s1002_on_60e1_1_40, steel};
-    use crate::contact::elastic_interval::Interval;
-    use crate::contact::elastic_strips::{ElasticScratch, WheelPose, WheelStrips};
 
     /// The left wheel's pose at roll 0 with the rail coordinate under S = 0 at `u0` and the
     /// wheel sunk to `height` (raw centre height).
     fn pose(
         u0: f64,
         height: f64,
-        ws: &crate::contact::profile_wheelset::ProfileWheelset,
+        ws: &crate::contact::rigid_profile::wheelset::ProfileWheelset,
     ) -> WheelPose {
         WheelPose {
             sigma: 1.0,

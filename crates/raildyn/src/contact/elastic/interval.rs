@@ -1,9 +1,9 @@
-//! One interval between two strip points of the elastic contact (`contact::elastic_strips`): the
+//! One interval between two strip points of the elastic contact (`contact::elastic::strips`): the
 //! cubic Hermite interpolant of the interpenetration h through the points' values and slopes,
 //! its zeros and critical points, and its integrals by 3-point Gauss–Legendre; the integrals of a
 //! piece of wheel, and the piece.
 
-use super::elastic_strips::StripPoint;
+use super::strips::StripPoint;
 
 /// 3-point Gauss–Legendre on [0, 1]: nodes and weights.
 const GAUSS: [(f64, f64); 3] = [

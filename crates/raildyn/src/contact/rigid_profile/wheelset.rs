@@ -1,6 +1,6 @@
 //! A wheelset of two profiled wheels on two profiled rails, rigid contact with the wheelset roll
 //! solved so that both wheels touch, tabulated over the lateral shift and interpolated as a
-//! [`ContactGeometry`](super::ContactGeometry).
+//! [`ContactGeometry`](crate::contact::ContactGeometry).
 //!
 //! Frames: track y to the left, z up. Each rail in its local frame (s toward its field side, z up,
 //! origin at its top) has its origin at `±Y_r`; each wheel in the UIC 519 frame (S from the tape
@@ -10,16 +10,16 @@
 //! gaps zero and ψ makes them equal (a bracketed root: the left gap grows with ψ, the right one
 //! falls). Each wheel's contact is followed from iterate to iterate and from shift to shift, and
 //! checked by a scan of the whole wheel at the solved roll (docs/model.md §11). The gap and its
-//! minimum are `contact::profile_gap`, the roll solution and the branch following
-//! `contact::profile_roll`, the table over the shift `contact::profile_table`.
+//! minimum are `contact::rigid_profile::gap`, the roll solution and the branch following
+//! `contact::rigid_profile::roll`, the table over the shift `contact::rigid_profile::table`.
 
-// The table lives in `profile_table`; its names stay reachable from here, where they were first.
-pub use super::profile_table::{ContactJump, ContactTable, JUMP_LOCATION_M, JUMP_M, JUMP_RATE};
-use super::{ContactCurvatures, WheelContact, WheelsetContact};
+// The table lives in `rigid_profile::table`; its names stay reachable from here, where they were first.
+pub use super::table::{ContactJump, ContactTable, JUMP_LOCATION_M, JUMP_M, JUMP_RATE};
+use crate::contact::{ContactCurvatures, WheelContact, WheelsetContact};
 use crate::profile::Profile;
 
-use super::profile_gap::{SCAN_STEP_M, Touch};
-use super::profile_roll::Solved;
+use super::gap::{SCAN_STEP_M, Touch};
+use super::roll::Solved;
 
 /// One wheel on its rail, for [`ProfileWheelset::asymmetric`].
 #[derive(Debug, Clone)]
@@ -36,13 +36,13 @@ pub struct WheelOnRail {
 }
 
 #[derive(Debug, Clone)]
-pub(super) struct Side {
-    pub(super) wheel: Profile,
-    pub(super) rail: Profile,
-    pub(super) r0: f64,
-    pub(super) y_rail: f64,
+pub(in crate::contact) struct Side {
+    pub(in crate::contact) wheel: Profile,
+    pub(in crate::contact) rail: Profile,
+    pub(in crate::contact) r0: f64,
+    pub(in crate::contact) y_rail: f64,
     /// Wheel points (S, z_w) sampled once.
-    pub(super) samples: Vec<(f64, f64)>,
+    pub(in crate::contact) samples: Vec<(f64, f64)>,
 }
 
 impl Side {
@@ -69,11 +69,11 @@ impl Side {
 /// radii, rail inclinations), each side given in its own mirrored frame.
 #[derive(Debug, Clone)]
 pub struct ProfileWheelset {
-    pub(super) left: Side,
-    pub(super) right: Side,
-    pub(super) e_w: f64,
+    pub(in crate::contact) left: Side,
+    pub(in crate::contact) right: Side,
+    pub(in crate::contact) e_w: f64,
     /// Height of the rail tops below the wheelset's reference, m (any constant common to both).
-    pub(super) r_ref: f64,
+    pub(in crate::contact) r_ref: f64,
 }
 
 impl ProfileWheelset {
@@ -107,7 +107,7 @@ impl ProfileWheelset {
         }
     }
 
-    pub(super) fn side(&self, sigma: f64) -> &Side {
+    pub(in crate::contact) fn side(&self, sigma: f64) -> &Side {
         if sigma > 0.0 { &self.left } else { &self.right }
     }
 
@@ -192,7 +192,7 @@ impl ProfileWheelset {
 
     /// [`ProfileWheelset::contact_from`] with the contacts followed from `hints` (neighbouring
     /// shifts' contact samples); returns this shift's for the next.
-    pub(super) fn contact_tracked(
+    pub(in crate::contact) fn contact_tracked(
         &self,
         y: f64,
         guess: f64,
@@ -224,7 +224,7 @@ impl ProfileWheelset {
 }
 
 /// A contact with its two-point flags (left, right).
-pub(super) type ContactWithFlags = (WheelsetContact, bool, bool);
+pub(in crate::contact) type ContactWithFlags = (WheelsetContact, bool, bool);
 
 /// One wheel's contact in a [`ProfileRow`].
 #[derive(Debug, Clone, Copy, PartialEq)]

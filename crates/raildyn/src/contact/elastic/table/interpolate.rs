@@ -1,8 +1,8 @@
-//! The interpolation of the elastic contact's table (`contact::elastic_table`) between two
+//! The interpolation of the elastic contact's table (`contact::elastic::table`) between two
 //! nodes along `u_O`: a cell, or half of one where a cell is split (docs/model.md §12.9).
 
 use super::{Basin, DEPTH_MAX_M, DEPTHS, MATCH_GAP_M, MAX_BASINS, Node, ROLL_RANGE_RAD, Sample};
-use crate::contact::elastic_strips::{ElasticScratch, Integrals, Piece, cut_weight};
+use crate::contact::elastic::strips::{ElasticScratch, Integrals, Piece, cut_weight};
 
 /// A node seen from a roll: its basins' minima and maxima moved to first order in the roll.
 struct NodeView<'a> {

@@ -8,7 +8,7 @@
 //! layers [`ROLL_LAYER_RAD`] apart about the rigid contact's roll there. At a node the gap
 //! `G(S)` of the profile above its rail (the vertical interpenetration at level `L = −v_O` is
 //! `h = (L − G)·ρ`) falls into basins: the stretches between the local maxima of G, each around
-//! one minimum `G_b`. For each basin the strip method's integrals (`contact::elastic_strips`:
+//! one minimum `G_b`. For each basin the strip method's integrals (`contact::elastic::strips`:
 //! load, moment, the normal's components, the curvatures' weights, the wet extent) are sampled
 //! at depths `d = L − G_b` from 0 to [`DEPTH_MAX_M`] at `d_k = d_max·(k/K)²` and interpolated by
 //! a cubic in `√d` (exact where the basin is a paraboloid: Hertz's `N ∝ d^{3/2}` is a cubic in
@@ -24,9 +24,9 @@
 //! end, or `d > d_max`), a wet basin on one node only, a cell that disagrees with the direct
 //! search — the evaluation returns `None` and the caller uses the direct strip search.
 
-use super::elastic_strips::{ElasticScratch, Piece, WheelPose, WheelStrips};
-use super::profile_wheelset::ProfileWheelset;
-use super::strip_stiffness::StripStiffness;
+use crate::contact::elastic::stiffness::StripStiffness;
+use crate::contact::elastic::strips::{ElasticScratch, Piece, WheelPose, WheelStrips};
+use crate::contact::rigid_profile::wheelset::ProfileWheelset;
 use std::sync::OnceLock;
 
 mod build;
@@ -101,7 +101,7 @@ struct Node {
 
 /// One wheel's table.
 #[derive(Debug, Clone)]
-pub(super) struct WheelTable {
+pub(in crate::contact) struct WheelTable {
     sigma: f64,
     /// `u_O` of node 0, m.
     u_first: f64,
@@ -169,7 +169,7 @@ impl Split {
 }
 
 /// What building and evaluating a table needs of the contact.
-pub(super) struct Context<'a> {
+pub(in crate::contact) struct Context<'a> {
     pub ws: &'a ProfileWheelset,
     pub strips: &'a WheelStrips,
     pub stiffness: &'a StripStiffness,
@@ -177,7 +177,7 @@ pub(super) struct Context<'a> {
 }
 
 /// The origin of wheel σ's profile in its rail's frame at `pose`: `(u_O, v_O)`, m.
-pub(super) fn origin(ws: &ProfileWheelset, pose: &WheelPose) -> (f64, f64) {
+pub(in crate::contact) fn origin(ws: &ProfileWheelset, pose: &WheelPose) -> (f64, f64) {
     let side = ws.side(pose.sigma);
     let (sp, cp, sigma) = (pose.sin_roll, pose.cos_roll, pose.sigma);
     (
@@ -201,7 +201,7 @@ fn pose_at(ws: &ProfileWheelset, sigma: f64, u_o: f64, roll: f64, reduction: f64
 }
 
 impl WheelTable {
-    pub(super) fn new(ws: &ProfileWheelset, sigma: f64) -> Self {
+    pub(in crate::contact) fn new(ws: &ProfileWheelset, sigma: f64) -> Self {
         // u_O of the centred wheelset: e_w − Y_r.
         let u_centre = ws.e_w - ws.side(sigma).y_rail;
         let half = (NODE_RANGE_M / NODE_M).round() as usize;
@@ -316,7 +316,7 @@ impl WheelTable {
     /// The pieces and cuts of the wheel at `pose` (roll `roll`) into `scratch`, as
     /// `WheelStrips::evaluate` gives them, failing cells split down to `splits` halvings (1 to
     /// [`MAX_SPLITS`]); `None` where the pose leaves the table.
-    pub(super) fn evaluate(
+    pub(in crate::contact) fn evaluate(
         &self,
         cx: &Context<'_>,
         pose: &WheelPose,

@@ -1,10 +1,10 @@
-//! The check of a cell of the elastic contact's table (`contact::elastic_table`) against the
+//! The check of a cell of the elastic contact's table (`contact::elastic::table`) against the
 //! direct search, on the cell's (or its half's) first use.
 
 use super::{
     CELL_LOAD_TOLERANCE, CELL_POSITION_TOLERANCE_M, Context, Node, Span, WheelTable, pose_at,
 };
-use crate::contact::elastic_strips::{ElasticScratch, WheelPose};
+use crate::contact::elastic::strips::{ElasticScratch, WheelPose};
 
 impl WheelTable {
     /// Whether the interpolation between nodes `na` and `nb` — a cell from `u_O` = `u0` (m),

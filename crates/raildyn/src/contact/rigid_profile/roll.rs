@@ -4,9 +4,9 @@
 //! the whole wheel, and the location of a jump of the contact point between two shifts
 //! (docs/model.md §11).
 
-use super::profile_gap::Touch;
-use super::profile_table::JUMP_LOCATION_M;
-use super::profile_wheelset::ProfileWheelset;
+use super::gap::Touch;
+use super::table::JUMP_LOCATION_M;
+use super::wheelset::ProfileWheelset;
 
 /// Half-width of the first roll bracket around a guess of no particular quality (no roll), rad:
 /// 0.5 mrad, the roll of a 1.5 cm shift on the paper's two-arc pair (dψ/dy ≈ 0.03 rad/m).

@@ -7,7 +7,7 @@
 //! and rail (ρ the penetration reduction, 1 for Hertz); each strip dS carries the normal load
 //! `dN = c(r)·h·dS` with Hertz's strip stiffness for the strip's own relative curvatures
 //! ([`StripStiffness`]), along the normal of the rail there. For a region of constant curvature
-//! this is Hertz exactly. The strips and their integrals are `contact::elastic_strips`.
+//! this is Hertz exactly. The strips and their integrals are `contact::elastic::strips`.
 //!
 //! A patch is a stretch of positive interpenetration, cut further at the valleys of `h` by
 //! degrees ([`CUT_FROM`], [`CUT_FULL`]): the tread, the flange root and the flange are separate
@@ -22,15 +22,26 @@
 //! The yaw enters to first order, as in the rigid table: it moves each contact longitudinally,
 //! `X = ∓α·(e − r·tan δ)`, and leaves radii, angles and interpenetrations as at zero yaw.
 
-use super::elastic_patches::longitudinal;
-pub use super::elastic_patches::{Patch, WheelPatches};
-pub use super::elastic_strips::{CUT_FROM, CUT_FULL, ElasticScratch, STRIP_M};
-use super::elastic_strips::{EDGE, Piece, WheelPose, WheelStrips};
-pub use super::elastic_table::MAX_SPLITS;
-use super::elastic_table::{Context, WheelTable};
-use super::profile_wheelset::ProfileWheelset;
-pub use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
-use super::{ContactCurvatures, ContactError, WheelContact};
+mod dry;
+pub mod grid;
+mod interval;
+mod patches;
+pub mod stiffness;
+mod strips;
+mod table;
+#[cfg(test)]
+mod tests_support;
+mod valleys;
+
+use self::patches::longitudinal;
+pub use self::patches::{Patch, WheelPatches};
+pub use self::stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
+pub use self::strips::{CUT_FROM, CUT_FULL, ElasticScratch, STRIP_M};
+use self::strips::{EDGE, Piece, WheelPose, WheelStrips};
+pub use self::table::MAX_SPLITS;
+use self::table::{Context, WheelTable};
+use crate::contact::rigid_profile::wheelset::ProfileWheelset;
+use crate::contact::{ContactCurvatures, ContactError, WheelContact};
 use crate::invalid::InvalidInput;
 use serde::Serialize;
 
@@ -63,7 +74,7 @@ pub struct ElasticProfileContact {
     reduction: f64,
     /// Left, right.
     strips: [WheelStrips; 2],
-    /// Left, right: the tabulated contact (`contact::elastic_table`), where it is on.
+    /// Left, right: the tabulated contact (`contact::elastic::table`), where it is on.
     tables: Option<Box<[WheelTable; 2]>>,
 }
 
@@ -429,29 +440,6 @@ impl ElasticProfileContact {
 }
 
 #[cfg(test)]
-pub(super) mod tests_support {
-    use super::*;
-    use crate::profile::track::{centred_offset, s1002_profile, uic60_profile};
-
-    /// Steel (E = 2.1e11 Pa, ν = 0.28): Hertz's K(1, r) from the approach under 1 N.
-    pub fn steel() -> StripStiffness {
-        StripStiffness::new(|r| {
-            crate::creep::hertz(1.0, r, 1.0, 2.1e11, 0.28)
-                .map(|h| h.approach_m.powf(-1.5))
-                .map_err(|e| e.to_string())
-        })
-        .unwrap()
-    }
-
-    pub fn s1002_on_60e1_1_40() -> ElasticProfileContact {
-        let rail = uic60_profile((1.0f64 / 40.0).atan()).unwrap();
-        let off = centred_offset(&rail, 1.435, 1.360).unwrap();
-        let ws = ProfileWheelset::new(s1002_profile().unwrap(), rail, 0.45, 1.360, off);
-        ElasticProfileContact::new(ws, steel(), 1.0).unwrap()
-    }
-}
-
-#[cfg(test)]
 mod tests {
     use super::tests_support::*;
     use super::*;
@@ -536,9 +524,9 @@ mod tests {
                     w.wheel_position_m
                 );
                 // The peak over the integration points, at most the depth of the minimum and
-                // the cubic's error between strip points (`strip_grid::GRID_TOLERANCE_M`).
+                // the cubic's error between strip points (`elastic::grid::GRID_TOLERANCE_M`).
                 assert!(
-                    main.interpenetration_m <= 1e-8 + crate::contact::strip_grid::GRID_TOLERANCE_M
+                    main.interpenetration_m <= 1e-8 + self::grid::GRID_TOLERANCE_M
                         && main.interpenetration_m > 5e-9,
                     "{}",
                     main.interpenetration_m

@@ -107,7 +107,7 @@ pub type NoRollDeltaR = (Vec<(f64, f64)>, Option<f64>);
 /// `Δr(y)` without wheelset roll (EN 15302) of `wheel` on `rail` placed at `gauge_m` and
 /// `back_to_back_m`, at `y = −n·step … n·step`; also the first shift y > 0 at which the contact
 /// of the wheel the wheelset moves toward lies on the flange (S below
-/// [`super::flange::FLANGE_WHEEL_POSITION_M`], −30 mm). `None` when the rail
+/// [`crate::contact::flange::FLANGE_WHEEL_POSITION_M`], −30 mm). `None` when the rail
 /// has no gauge point or the profiles do not touch at some shift.
 pub fn no_roll_delta_r(
     wheel: &Profile,
@@ -127,7 +127,7 @@ pub fn no_roll_delta_r(
         let other = contact(wheel, rail, off - y)?;
         if y > 0.0
             && flange_from.is_none()
-            && toward.wheel_position_m < super::flange::FLANGE_WHEEL_POSITION_M
+            && toward.wheel_position_m < crate::contact::flange::FLANGE_WHEEL_POSITION_M
         {
             flange_from = Some(y);
         }

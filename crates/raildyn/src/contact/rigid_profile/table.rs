@@ -3,8 +3,8 @@
 //! between two jumps interpolated by its own cubic splines — a [`ContactGeometry`] whose values
 //! step where the contact point jumps (docs/model.md §11).
 
-use super::profile_wheelset::ProfileWheelset;
-use super::{
+use super::wheelset::ProfileWheelset;
+use crate::contact::{
     ContactCurvatures, ContactError, ContactGeometry, WheelContact, WheelsetContact, check_input,
 };
 use crate::invalid::InvalidInput;

@@ -3,8 +3,8 @@
 //! are contact patches.
 //!
 //! The wheel is cut into strips at fixed points of its profile coordinate S: [`STRIP_M`] apart
-//! where the profiles are curved, twice as far apart where they are smooth (`strip_grid`). At
-//! each point the vertical interpenetration `h = −(g + z)·ρ` (g the gap of `profile_gap`, ρ the
+//! where the profiles are curved, twice as far apart where they are smooth (`elastic::grid`). At
+//! each point the vertical interpenetration `h = −(g + z)·ρ` (g the gap of `rigid_profile::gap`, ρ the
 //! penetration reduction), its slope along S and the direction of the rail's normal are
 //! evaluated once; between two points h is the cubic Hermite interpolant of those values and
 //! slopes (exact for a cubic gap), its zeros, peaks and valleys found on that cubic, and the
@@ -20,16 +20,16 @@
 //! part shrinks to nothing at either end) change the integrals smoothly.
 //!
 //! Stretches of points whose interpenetration is negative everywhere by a bound are skipped
-//! unevaluated (`strip_dry`), and so are dry intervals between evaluated points.
+//! unevaluated (`elastic::dry`), and so are dry intervals between evaluated points.
 
-use super::elastic_interval::Interval;
-pub(super) use super::elastic_interval::{Integrals, Piece};
-use super::elastic_valleys::valley_weight;
-use super::profile_wheelset::ProfileWheelset;
-use super::strip_dry::DryTest;
-use super::strip_stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
+use super::dry::DryTest;
+use super::interval::Interval;
+pub(super) use super::interval::{Integrals, Piece};
+use super::stiffness::{MIN_CURVATURE_RATIO, StripStiffness};
+use super::valleys::valley_weight;
+use crate::contact::rigid_profile::wheelset::ProfileWheelset;
 
-/// The finest spacing of the strips, m: 0.2 mm, where the profiles are curved (`strip_grid`
+/// The finest spacing of the strips, m: 0.2 mm, where the profiles are curved (`elastic::grid`
 /// takes longer steps, multiples of it, where they are not). A uniform 0.4 mm moved curving
 /// results on S1002/60E1 at 1:40 (150 m – 10 km, Polach) by at most 1.1 µm in y, 0.25 % in yaw,
 /// 4e-4 in Y/Q, but next to the steep flank at 1:20 its cubics overshot where 0.2 mm's do not
@@ -60,7 +60,7 @@ pub(super) fn cut_weight(hv: f64, shallower: f64) -> f64 {
 /// One wheel's fixed points, their blocks and the rail's bins.
 #[derive(Debug, Clone)]
 pub(super) struct WheelStrips {
-    /// S of each point, m (`strip_grid`).
+    /// S of each point, m (`elastic::grid`).
     s: Vec<f64>,
     /// Per point: `e_w + S`, `z_w − r0`, `dz_w/dS`.
     points: Vec<[f64; 3]>,
@@ -80,7 +80,7 @@ impl WheelStrips {
         let first = (a / STRIP_M).ceil() as i64;
         let last = (b / STRIP_M).floor() as i64;
         let rail_junctions = side.rail.curvature_steps();
-        let grid = super::strip_grid::points(
+        let grid = super::grid::points(
             &side.wheel,
             &side.rail,
             ws.e_w - side.y_rail,
@@ -300,7 +300,7 @@ impl WheelStrips {
             self.walk(ws, pose, stiffness, &points[..], k0, k1, segments)?;
         }
         // Segments into pieces: a valley's cut weight from its depth below the shallower of
-        // the peaks it separates (`elastic_valleys`); weight 0 joins the two. An empty segment
+        // the peaks it separates (`elastic::valleys`); weight 0 joins the two. An empty segment
         // (a valley at the edge of a wet stretch) joins its neighbour.
         pieces.clear();
         cuts.clear();
@@ -373,7 +373,7 @@ impl WheelStrips {
     }
 
     /// The wet stretches of the points k0..=k1 into `segments` (cut at every valley); an
-    /// interval with steps of the rail's curvature inside is split there (`strip_grid`).
+    /// interval with steps of the rail's curvature inside is split there (`elastic::grid`).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn walk(
         &self,

@@ -15,8 +15,8 @@
 //! smoothly (`crossing`) over the prominence of the ripple's peak, so that the weights do not
 //! jump there either.
 
-use super::elastic_interval::Piece;
-use super::elastic_strips::cut_weight;
+use super::interval::Piece;
+use super::strips::cut_weight;
 
 /// A segment of a wet stretch between valleys, and the interpenetration of the valley before it
 /// (`None`: the first of a wet stretch, after a dry gap), m.
@@ -88,7 +88,7 @@ fn crossing(hv: f64, far: f64, between: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contact::elastic_strips::{CUT_FROM, CUT_FULL};
+    use crate::contact::elastic::strips::{CUT_FROM, CUT_FULL};
 
     fn seg(peak: f64, valley: Option<f64>) -> Segment {
         let mut p = Piece::empty(0.0);

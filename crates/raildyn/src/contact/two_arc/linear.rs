@@ -2,7 +2,7 @@
 //! second-order effect of the yaw `α` (A.42)–(A.50), with `δ'0 = δ0 + β`.
 //!
 //! Where the printed equations differ from the derivation the derivation is used; each place is
-//! listed in `docs/model.md` ("Paper errata") and checked against [`super::TwoArcExact`]:
+//! listed in `docs/model.md` ("Paper errata") and checked against [`crate::contact::TwoArcExact`]:
 //! - (A.26) omits the roll term of the centre height; the full second-order coefficient is
 //!   `z = y²·[R·s·(e0 + R'·s + c·D) + e0² + R'·s²·(e0·s + r0·c)] / (2·c·D²·(R − R'))`.
 //! - (A.43), (A.45)–(A.49) print `2·r0·sin δ'0` where the derivation gives `2·r0·tan δ'0`
@@ -10,7 +10,7 @@
 //!
 //! Symbols: `s = sin δ'0`, `c = cos δ'0`, `t = tan δ'0`, `D = e0·c − r0·s`, `κ = 1/R`.
 
-use super::{
+use crate::contact::{
     ContactCurvatures, ContactError, ContactGeometry, TwoArc, WheelContact, WheelsetContact,
     check_input,
 };

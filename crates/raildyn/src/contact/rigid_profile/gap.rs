@@ -2,7 +2,7 @@
 //! at a wheel point, its derivatives along the wheel, a scan of the whole wheel for the smallest
 //! gap, and the refinement of a local minimum to a touch (docs/model.md §11).
 
-use super::profile_wheelset::ProfileWheelset;
+use super::wheelset::ProfileWheelset;
 
 /// Spacing of the wheel points scanned for the smallest gap, m; the minimum is then refined
 /// between the neighbours of the best point (Newton on the gap's slope). 0.2 mm: 4× the
