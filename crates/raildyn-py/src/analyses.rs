@@ -14,7 +14,8 @@ use raildyn::contact::conicity::{ConicityMethod, DeltaR};
 use raildyn::creep::{CreepError, CreepInput};
 use raildyn::model;
 use raildyn::study::stability_report::{StabilityReport, StabilityReportError, StabilityRequest};
-use raildyn::vehicle::{GRAVITY_M_S2, StabilityModel};
+use raildyn::track::GRAVITY_M_S2;
+use raildyn::vehicle::StabilityModel;
 
 fn finite(name: &str, v: f64) -> PyResult<f64> {
     if v.is_finite() {

@@ -79,7 +79,7 @@ pub fn simulate<'py>(
     let layout = scenario_layout(scenario, tangent_m, transition_m, track)?;
     let alignment = match &irregularities {
         Some(path) => Some(
-            raildyn::vehicle::irregularity::LateralAlignment::parse(
+            raildyn::track::irregularity::LateralAlignment::parse(
                 &raildyn::text_file::read(path).map_err(errors::input)?,
             )
             .map_err(|e| errors::input(format!("{}: {e}", path.display())))?,
@@ -152,11 +152,11 @@ pub fn simulate<'py>(
 
 /// The alignment read from a file, or generated from `spectrum` over the run's distance.
 fn alignment_of(
-    alignment: Option<raildyn::vehicle::irregularity::LateralAlignment>,
+    alignment: Option<raildyn::track::irregularity::LateralAlignment>,
     spectrum: Option<&str>,
     run: &WheelsetRun,
     seed: u64,
-) -> PyResult<Option<raildyn::vehicle::irregularity::LateralAlignment>> {
+) -> PyResult<Option<raildyn::track::irregularity::LateralAlignment>> {
     Ok(match (alignment, spectrum) {
         (Some(_), Some(_)) => {
             return Err(errors::input(
@@ -164,7 +164,7 @@ fn alignment_of(
             ));
         }
         (None, Some("ore-b176-high")) => {
-            use raildyn::vehicle::track_spectrum::{ORE_B176_HIGH_ALIGNMENT, Realisation};
+            use raildyn::track::spectrum::{ORE_B176_HIGH_ALIGNMENT, Realisation};
             Some(
                 Realisation::new(run.distance_at(run.duration_s) + 1.0, seed)
                     .alignment(&ORE_B176_HIGH_ALIGNMENT)
@@ -186,11 +186,11 @@ fn scenario_layout(
     tangent_m: f64,
     transition_m: f64,
     track: &raildyn::config::Track,
-) -> PyResult<Option<raildyn::vehicle::layout::TrackLayout>> {
+) -> PyResult<Option<raildyn::track::layout::TrackLayout>> {
     Ok(match scenario {
         "tangent" => None,
         "curve" => Some(
-            raildyn::vehicle::layout::TrackLayout::curve_entry(
+            raildyn::track::layout::TrackLayout::curve_entry(
                 tangent_m,
                 transition_m,
                 track.curve_radius_m,

@@ -40,7 +40,7 @@ fn eigenvalues(b: Bencher, model: &str) {
 #[divan::bench(sample_count = 20)]
 fn table1_curves(b: Bencher) {
     // All ten (γe, W) curves of Figures 10–11 over 61 inclinations.
-    use raildyn::study::paper_stability::*;
+    use raildyn::study::paper::stability::*;
     let betas: Vec<f64> = (0..=60).map(|i| i as f64 * 0.005).collect();
     let base = Config::default();
     b.bench(|| {

@@ -35,4 +35,5 @@ pub mod numerics;
 pub mod profile;
 pub mod study;
 pub mod text_file;
+pub mod track;
 pub mod vehicle;

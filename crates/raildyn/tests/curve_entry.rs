@@ -7,8 +7,8 @@ use raildyn::analysis::curving;
 use raildyn::analysis::simulation::{SystemHistory, TrackInput, WheelsetRun, simulate_on_track};
 use raildyn::config::Config;
 use raildyn::model::Model;
+use raildyn::track::layout::TrackLayout;
 use raildyn::vehicle::StabilityModel;
-use raildyn::vehicle::layout::TrackLayout;
 
 /// 400 m at 20 m/s: 20 m of tangent, a 60 m clothoid, then the curve.
 fn entry(config: &Config, which: StabilityModel) -> (Model, SystemHistory) {

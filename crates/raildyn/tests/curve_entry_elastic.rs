@@ -9,9 +9,9 @@ use raildyn::analysis::curving;
 use raildyn::analysis::simulation::{TrackInput, WheelsetRun, simulate_on_track};
 use raildyn::config::{Config, ContactModel, CreepLawName};
 use raildyn::model::Model;
+use raildyn::track::irregularity::LateralAlignment;
+use raildyn::track::layout::TrackLayout;
 use raildyn::vehicle::StabilityModel;
-use raildyn::vehicle::irregularity::LateralAlignment;
-use raildyn::vehicle::layout::TrackLayout;
 
 /// 100 m at 20 m/s (10 m of tangent, a 40 m clothoid, 50 m of the curve) against steady
 /// curving: the bogie's and the wheelsets' y within 1 % or 0.05 mm, their yaws within 1 % or
@@ -159,7 +159,7 @@ fn a_wide_gauge_in_the_time_domain_is_a_wide_track_in_steady_curving() {
 /// 18 032.5 N·m, and the curve entry settled 0.3 % off steady curving's yaw.)
 #[test]
 fn the_wheelset_equations_carry_a_two_patch_wheel_s_yaw_moment_as_steady_curving_does() {
-    use raildyn::vehicle::dynamics::{WheelsetModel, WheelsetMotion};
+    use raildyn::vehicle::wheelset::dynamics::{WheelsetModel, WheelsetMotion};
     let mut c = Config::default();
     c.contact.model = ContactModel::Profiles;
     c.contact.elastic_table = false;
@@ -221,8 +221,8 @@ fn leading_at_300_m() -> (Config, raildyn::vehicle::BogieModel, (f64, f64)) {
 /// Both wheels' forces on the rails and the generalised forces of `a` and `b` within `tol`
 /// (N; N·m for the yaw moment).
 fn assert_forces_agree(
-    a: &raildyn::vehicle::dynamics::WheelsetEquations,
-    b: &raildyn::vehicle::dynamics::WheelsetEquations,
+    a: &raildyn::vehicle::wheelset::dynamics::WheelsetEquations,
+    b: &raildyn::vehicle::wheelset::dynamics::WheelsetEquations,
     tol: f64,
 ) {
     for k in 0..2 {
@@ -247,7 +247,7 @@ fn assert_forces_agree(
 /// a 300 m curve's leading wheelset, within 1 N.
 #[test]
 fn a_sample_s_output_precision_gives_the_integrator_s_forces_within_a_newton() {
-    use raildyn::vehicle::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
+    use raildyn::vehicle::wheelset::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
     let (c, bogie, (y, yaw)) = leading_at_300_m();
     let w = WheelsetModel::of_bogie(&bogie, raildyn::model::wheelset_inertia(&c));
     let motion = WheelsetMotion {
@@ -276,7 +276,7 @@ fn a_sample_s_output_precision_gives_the_integrator_s_forces_within_a_newton() {
 /// alternates there.)
 #[test]
 fn the_elastic_balance_does_not_depend_on_its_start() {
-    use raildyn::vehicle::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
+    use raildyn::vehicle::wheelset::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
     let (c, bogie, lead) = leading_at_300_m();
     let w = WheelsetModel::of_bogie(&bogie, raildyn::model::wheelset_inertia(&c));
     for (y, yaw) in [lead, (5e-4, 1e-3)] {

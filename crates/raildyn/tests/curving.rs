@@ -405,7 +405,7 @@ fn bad_curves_are_errors() {
 
 #[test]
 fn paper_figure_sweeps_cover_the_paper_ranges() {
-    use raildyn::study::paper_curving::{PAPER_BETAS_DEG, SweepParameter, linspace, sweep};
+    use raildyn::study::paper::curving::{PAPER_BETAS_DEG, SweepParameter, linspace, sweep};
     let betas: Vec<f64> = PAPER_BETAS_DEG.iter().map(|d| d.to_radians()).collect();
     let series = sweep(
         &Config::default(),

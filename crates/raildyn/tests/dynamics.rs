@@ -3,7 +3,7 @@
 
 use raildyn::config::Config;
 use raildyn::model::Model;
-use raildyn::vehicle::dynamics::{WheelsetModel, WheelsetMotion};
+use raildyn::vehicle::wheelset::dynamics::{WheelsetModel, WheelsetMotion};
 
 mod common;
 

@@ -244,7 +244,7 @@ fn a_wheel_lift_in_the_elastic_contact_counts_as_not_decaying() {
 fn a_flange_impact_beyond_the_quasi_static_balance_stops_as_a_flange_climb() {
     use raildyn::analysis::simulation::{SimulationError, simulate_system};
     use raildyn::numerics::ode::OdeError;
-    use raildyn::vehicle::dynamics::DynamicsError;
+    use raildyn::vehicle::wheelset::dynamics::DynamicsError;
     let m = with(&["contact.model=profiles", "creep.law=polach"]);
     let run = raildyn::analysis::simulation::WheelsetRun {
         speed_m_s: 50.0,
@@ -306,7 +306,7 @@ fn a_ramp_started_below_the_critical_speed_reports_the_decay_not_a_speed() {
 #[test]
 fn the_hunting_section_draws_a_history_that_leaves_the_contact_geometry() {
     let m = with(&["contact.model=profiles", "creep.law=polach"]);
-    let (section, figures) = raildyn::study::hunting_section::hunting_section(&m)
+    let (section, figures) = raildyn::study::paper::hunting_section::hunting_section(&m)
         .unwrap()
         .expect("a linear critical speed");
     let t = section

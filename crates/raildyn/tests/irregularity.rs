@@ -4,8 +4,8 @@
 use raildyn::analysis::simulation::{SystemHistory, WheelsetRun, simulate_on_track};
 use raildyn::config::Config;
 use raildyn::model::Model;
+use raildyn::track::irregularity::LateralAlignment;
 use raildyn::vehicle::StabilityModel;
-use raildyn::vehicle::irregularity::LateralAlignment;
 
 fn run(speed: f64, duration: f64, y0: f64) -> WheelsetRun {
     WheelsetRun {

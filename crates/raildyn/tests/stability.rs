@@ -2,7 +2,7 @@
 
 use raildyn::analysis::stability::{Instability, LinearSystem, StabilityError};
 use raildyn::config::{Config, load};
-use raildyn::study::paper_stability::{
+use raildyn::study::paper::stability::{
     PAPER_CONICITIES, PAPER_LOADS_KG, TABLE1_BETA_RAD, TABLE1_VC_M_S, critical_speed_vs_inclination,
 };
 use raildyn::vehicle::StabilityModel;
@@ -187,7 +187,7 @@ fn table1_regenerated_with_the_cliff_at_the_straight_cone() {
             &[TABLE1_BETA_RAD[k]],
             (0.1, 300.0),
         );
-        let show = |p: &raildyn::study::paper_stability::StabilityPoint| match p.critical {
+        let show = |p: &raildyn::study::paper::stability::StabilityPoint| match p.critical {
             Some(c) if c.unstable_from_start => "unstable from 0.1 m/s".to_string(),
             Some(c) if c.stable_throughout => "stable to 300 m/s".to_string(),
             Some(c) => format!("{:.2} m/s", c.critical_speed_m_s.unwrap_or(f64::NAN)),

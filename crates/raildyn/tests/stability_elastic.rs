@@ -11,8 +11,8 @@ use raildyn::config::{Config, ContactModel, CreepLawName, Inclination, Linearisa
 use raildyn::model::Model;
 use raildyn::numerics::ode::OdeOptions;
 use raildyn::vehicle::StabilityModel;
-use raildyn::vehicle::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
-use raildyn::vehicle::linear_elastic::elastic_wheelset_matrices;
+use raildyn::vehicle::wheelset::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
+use raildyn::vehicle::wheelset::linear_elastic::elastic_wheelset_matrices;
 
 mod common;
 

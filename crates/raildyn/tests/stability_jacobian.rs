@@ -10,7 +10,7 @@ use raildyn::config::{Config, load};
 use raildyn::model::Model;
 use raildyn::numerics::ode::OdeOptions;
 use raildyn::vehicle::StabilityModel;
-use raildyn::vehicle::dynamics::{WheelsetModel, WheelsetMotion};
+use raildyn::vehicle::wheelset::dynamics::{WheelsetModel, WheelsetMotion};
 
 mod common;
 

@@ -6,8 +6,8 @@ use raildyn::analysis::curving::{self, VehicleCurving, solve_vehicle};
 use raildyn::analysis::simulation::{TrackInput, WheelsetRun, simulate_on_track};
 use raildyn::config::{Config, load};
 use raildyn::model::Model;
+use raildyn::track::layout::TrackLayout;
 use raildyn::vehicle::StabilityModel;
-use raildyn::vehicle::layout::TrackLayout;
 
 fn config(sets: &[&str]) -> Config {
     let owned: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
@@ -382,7 +382,7 @@ fn issue_33_the_undamped_wagon_without_creep_keeps_its_energy() {
                 * (spec.yaw_inertia_kg_m2 + spec.roll_inertia_kg_m2 * ga * ga)
                 * qd[ia]
                 * qd[ia];
-            e += spec.load_kg * raildyn::vehicle::GRAVITY_M_S2 * (height(y, a) - height(0.0, 0.0));
+            e += spec.load_kg * raildyn::track::GRAVITY_M_S2 * (height(y, a) - height(0.0, 0.0));
         }
         e
     };

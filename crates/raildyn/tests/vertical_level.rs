@@ -9,8 +9,8 @@
 use raildyn::analysis::simulation::{SystemHistory, TrackInput, WheelsetRun, simulate_on_track};
 use raildyn::config::Config;
 use raildyn::model::Model;
+use raildyn::track::irregularity::LateralAlignment;
 use raildyn::vehicle::StabilityModel;
-use raildyn::vehicle::irregularity::LateralAlignment;
 use std::f64::consts::PI;
 
 /// A complex number as (re, im).
@@ -113,7 +113,7 @@ fn a_bogie_bounces_on_its_primary_as_the_closed_form_says_and_loads_its_wheels()
     let c = Config::default();
     let (kp, cp, ks, cs) = vertical_suspension(&c);
     let (m, mw) = (c.bogie.mass_kg, c.wheelset.mass_kg);
-    let q0 = 0.5 * c.wheelset.load_kg * raildyn::vehicle::GRAVITY_M_S2;
+    let q0 = 0.5 * c.wheelset.load_kg * raildyn::track::GRAVITY_M_S2;
     let wave = 2.0 * c.bogie.half_wheelbase_m;
     for contact in ["default", "profiles"] {
         let mut cfg = c.clone();
@@ -352,7 +352,7 @@ fn a_lone_wheelset_s_load_changes_by_its_own_inertia_only() {
     let c = Config::default();
     let (mw, q0) = (
         c.wheelset.mass_kg,
-        0.5 * c.wheelset.load_kg * raildyn::vehicle::GRAVITY_M_S2,
+        0.5 * c.wheelset.load_kg * raildyn::track::GRAVITY_M_S2,
     );
     let (amp, wave, speed) = (1e-3, 5.0, 10.0);
     let omega = 2.0 * PI * speed / wave;

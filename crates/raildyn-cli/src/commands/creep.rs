@@ -7,7 +7,7 @@ use raildyn::config::{Config, CreepLawName};
 use raildyn::creep::{CreepError, CreepForces, CreepInput, CreepLaw};
 use raildyn::creep::{GridLayout, TractionBound};
 use raildyn::model;
-use raildyn::vehicle::GRAVITY_M_S2;
+use raildyn::track::GRAVITY_M_S2;
 use serde::Serialize;
 use std::path::PathBuf;
 

@@ -80,7 +80,7 @@ fn failure(e: CriticalSpeedError) -> anyhow::Error {
             let left = matches!(
                 i,
                 raildyn::numerics::ode::OdeError::Rhs {
-                    error: raildyn::vehicle::dynamics::DynamicsError::Geometry(_),
+                    error: raildyn::vehicle::wheelset::dynamics::DynamicsError::Geometry(_),
                     ..
                 }
             );

@@ -12,9 +12,9 @@ use raildyn::analysis::simulation::{
 };
 use raildyn::model::Model;
 use raildyn::numerics::ode::OdeOptions;
+use raildyn::track::irregularity::LateralAlignment;
+use raildyn::track::layout::TrackLayout;
 use raildyn::vehicle::StabilityModel;
-use raildyn::vehicle::irregularity::LateralAlignment;
-use raildyn::vehicle::layout::TrackLayout;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::io::IsTerminal;
@@ -447,7 +447,7 @@ fn scenario_layout(
 
 /// The alignment of --spectrum over `distance_m` (m) run by the leading axle.
 fn generated_alignment(args: &Args, distance_m: f64) -> anyhow::Result<LateralAlignment> {
-    use raildyn::vehicle::track_spectrum::{ORE_B176_HIGH_ALIGNMENT, Realisation};
+    use raildyn::track::spectrum::{ORE_B176_HIGH_ALIGNMENT, Realisation};
     let mut r = Realisation::new(distance_m + 1.0, args.seed);
     r.wavelengths_m = (args.wavelength_min_m, args.wavelength_max_m);
     r.step_m = r.step_m.min(args.wavelength_min_m / 4.0);

@@ -96,7 +96,7 @@ fn lateral(h: &SystemHistory) -> Vec<f64> {
 /// past the profile table, a wheel lifted or climbed its flange in the elastic contact, or the
 /// elastic balance failed otherwise), s; `None` for any other error.
 pub fn left_geometry_at(e: &SimulationError) -> Option<f64> {
-    use crate::vehicle::dynamics::DynamicsError as D;
+    use crate::vehicle::wheelset::dynamics::DynamicsError as D;
     match e {
         SimulationError::Integration(crate::numerics::ode::OdeError::Rhs {
             time_s,

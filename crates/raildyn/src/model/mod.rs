@@ -39,12 +39,13 @@ use crate::contact::flange::{FlangeContact, FlangeCriterion};
 use crate::contact::{ContactError, ContactGeometry, TwoArcConstants};
 use crate::creep::{CreepCoefficients, CreepError};
 use crate::invalid::InvalidInput;
-use crate::vehicle::dynamics::{DynamicsError, WheelsetModel};
+use crate::track::{CurveCase, GRAVITY_M_S2};
+use crate::vehicle::BogieModel;
 use crate::vehicle::linear::{CentredContact, LinearSystem, WheelsetMatrices, wheelset_matrices};
-use crate::vehicle::linear_elastic::elastic_wheelset_matrices;
 use crate::vehicle::systems::StabilityModel;
 use crate::vehicle::topology::{TopologyError, Vehicle};
-use crate::vehicle::{BogieModel, CurveCase, GRAVITY_M_S2};
+use crate::vehicle::wheelset::dynamics::{DynamicsError, WheelsetModel};
+use crate::vehicle::wheelset::linear_elastic::elastic_wheelset_matrices;
 use std::sync::Arc;
 
 /// A model that cannot be built from a (validated) config.
@@ -384,7 +385,7 @@ impl Model {
     }
 
     /// With `contact.linearisation = "elastic"` or `"jacobian"`: the wheelset's matrices from its
-    /// nonlinear equations (`vehicle::linear_elastic`; the elastic contact's, or for `jacobian`
+    /// nonlinear equations (`vehicle::wheelset::linear_elastic`; the elastic contact's, or for `jacobian`
     /// whichever contact the time domain runs) at the time domain's config for the free
     /// wheelset, with the rigid geometry's centred contact whose roll coefficient Γ the
     /// vehicle's primary roll coupling takes, as the time domain's vehicle does. `None` with the

@@ -2,11 +2,12 @@
 //! and the suspension and bodies of the linear systems.
 
 use crate::config::Config;
-use crate::vehicle::GRAVITY_M_S2;
+use crate::track::CurveCase;
+use crate::track::GRAVITY_M_S2;
+use crate::vehicle::BogieParameters;
 use crate::vehicle::linear::WheelsetInertia;
 use crate::vehicle::systems::{Body, SuspensionStage, VehicleParameters};
 use crate::vehicle::topology::paper::{PaperVehicle, YawDamperLaw};
-use crate::vehicle::{BogieParameters, CurveCase};
 
 /// The bogie parameters in the totals the equilibrium needs: two axlebox springs per wheelset
 /// (`2·Ky`, yaw `2·Kx·b²`), two secondary springs per bogie, half the body on each bogie.

@@ -1,10 +1,10 @@
 //! A bogie with two wheelsets and its share of the car body (paper §2.3): its parameters, and
 //! the model the steady-curving equilibrium takes.
 
-use super::{CreepModel, Effects};
 use crate::contact::elastic::ElasticProfileContact;
 use crate::contact::flange::{FlangeContact, FlangeCriterion};
 use crate::contact::{ContactError, ContactGeometry};
+use crate::vehicle::{CreepModel, Effects};
 use std::sync::Arc;
 
 /// The bogie and its wheelsets, in the totals the equilibrium needs.

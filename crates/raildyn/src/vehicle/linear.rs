@@ -19,10 +19,10 @@
 //! with `s = 1` (gravitational stiffness on) or `c²` (off) on the spin force, and the
 //! f23, f33 terms dropped without spin creep.
 
-use super::Effects;
 use crate::contact::{ContactError, ContactGeometry};
 use crate::creep::CreepCoefficients;
 use crate::invalid::InvalidInput;
+use crate::vehicle::Effects;
 
 /// The wheelset's centred contact as the linear model needs it, from any geometry.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -4,7 +4,7 @@ use super::{
     critical, curve_entry_text, esc, hunting_text, jumps, profile_cells, profile_curving_text,
     raildyn_column, strip_xml_header,
 };
-use raildyn::study::report::PaperStudy;
+use raildyn::study::paper::report::PaperStudy;
 use std::fmt::Write as _;
 
 const HEAD: &str = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>raildyn report</title>\n<style>body{font-family:sans-serif;max-width:960px;margin:auto;padding:1em}table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 6px;font-size:13px}.wide{overflow-x:auto}td.text{min-width:10em}svg{max-width:100%;height:auto}.holds{color:#1a7f37}.partial{color:#9a6700}.contradicted{color:#c62828}.stamp{color:#555;font-size:13px}pre{background:#f6f6f6;padding:8px;font-size:12px;overflow-x:auto}nav ul{columns:2}h2 a.anchor{color:#bbb;text-decoration:none;margin-left:.3em}</style>\n</head>\n<body>\n<h1>raildyn: the paper's study recomputed</h1>\n";

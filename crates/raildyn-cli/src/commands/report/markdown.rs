@@ -3,7 +3,7 @@
 use super::{
     curve_entry_text, hunting_text, jumps, profile_cells, profile_curving_text, raildyn_column,
 };
-use raildyn::study::report::PaperStudy;
+use raildyn::study::paper::report::PaperStudy;
 use std::fmt::Write as _;
 
 fn profiles(s: &mut String, study: &PaperStudy) {

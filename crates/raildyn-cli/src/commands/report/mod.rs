@@ -1,4 +1,4 @@
-//! `raildyn report`: the paper's whole study (`raildyn::study::report::paper_study`) rendered as
+//! `raildyn report`: the paper's whole study (`raildyn::study::paper::report::paper_study`) rendered as
 //! a self-contained HTML page, Markdown, SVG and PNG figures and CSV data, with a summary on
 //! standard output.
 
@@ -10,7 +10,7 @@ use crate::UsageError;
 use crate::output::Num;
 use crate::plot::{png, svg};
 use raildyn::study::figure::{Figure, grouped};
-use raildyn::study::report::{PaperStudy, StudyError, paper_study};
+use raildyn::study::paper::report::{PaperStudy, StudyError, paper_study};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -251,7 +251,7 @@ fn move_into_place(stage: &Path, dir: &Path) -> anyhow::Result<()> {
 }
 
 /// The cells of a profile-section row.
-fn profile_cells(r: &raildyn::study::paper_profiles::ProfileRow) -> [String; 5] {
+fn profile_cells(r: &raildyn::study::paper::profiles::ProfileRow) -> [String; 5] {
     [
         r.inclination.to_string(),
         r.conicity_3mm.map_or("–".into(), |g| format!("{g:.4}")),
@@ -331,7 +331,9 @@ fn hunting_text(study: &PaperStudy) -> String {
 
 /// The curve-entry paragraph.
 fn curve_entry_text(study: &PaperStudy) -> String {
-    use raildyn::study::curve_entry_section::{DISTANCE_M, RADIUS_M, TANGENT_M, TRANSITION_M};
+    use raildyn::study::paper::curve_entry_section::{
+        DISTANCE_M, RADIUS_M, TANGENT_M, TRANSITION_M,
+    };
     let c = &study.curve_entry;
     let steady = match (c.steady_lateral_m, c.steady_y_over_q, c.steady_sum_y_n) {
         (Some(y), Some(q), Some(f)) => format!(

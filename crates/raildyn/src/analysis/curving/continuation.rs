@@ -5,7 +5,8 @@
 //! balanced speed (a_q = 0; a crawl on uncanted track) to its own ([`Path::Speed`]).
 
 use super::{CurvingError, CurvingResult, nearest_jump, solve_direct};
-use crate::vehicle::{BogieModel, CurveCase, GRAVITY_M_S2};
+use crate::track::{CurveCase, GRAVITY_M_S2};
+use crate::vehicle::BogieModel;
 
 /// The first step of t, and the smallest before giving up.
 const FIRST_STEP: f64 = 0.05;

@@ -12,7 +12,7 @@
 use super::CurvingError;
 use crate::contact::elastic::{WheelPatches, WheelsetPose};
 use crate::numerics::newton::NewtonSystem;
-use crate::vehicle::wheelset_elastic::elastic_wheelset_forces_reusing;
+use crate::vehicle::wheelset::elastic::elastic_wheelset_forces_reusing;
 use crate::vehicle::{
     BogieModel, ContactCache, ElasticState, Motion, WheelsetForces, WheelsetState, wheelset_forces,
 };

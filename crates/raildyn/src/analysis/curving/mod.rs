@@ -14,7 +14,8 @@ mod pure_rolling;
 mod result;
 mod vehicle;
 
-pub use crate::vehicle::{BogieModel, CurveCase, GRAVITY_M_S2};
+pub use crate::track::{CurveCase, GRAVITY_M_S2};
+pub use crate::vehicle::BogieModel;
 pub use result::{
     Creepages, CurvingBogie, CurvingPatch, CurvingResult, CurvingState, CurvingWheel,
     CurvingWheelset, WheelContactSummary,
@@ -141,7 +142,7 @@ pub enum CurvingError {
         /// From 1.
         wheelset: usize,
         /// Why.
-        source: crate::vehicle::dynamics::DynamicsError,
+        source: crate::vehicle::wheelset::dynamics::DynamicsError,
     },
     /// Newton's path left the tread: the load is more than the wheelsets carry on it.
     #[error(
@@ -460,7 +461,7 @@ fn cold_start(
             wheelset: 1,
             source,
         })?;
-    let sink = crate::vehicle::wheelset_elastic::static_sink_m(
+    let sink = crate::vehicle::wheelset::elastic::static_sink_m(
         &c.left,
         0.5 * p.axle_load_n,
         model.creep.material(),

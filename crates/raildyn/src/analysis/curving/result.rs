@@ -4,7 +4,8 @@ use super::CurvingError;
 use super::equations::{N_UNKNOWNS, Unknowns, WheelsetEval, index};
 use crate::contact::elastic::WheelPatches;
 use crate::numerics::newton::NewtonStats;
-use crate::vehicle::{BogieModel, CurveCase, WheelForces, WheelResult};
+use crate::track::CurveCase;
+use crate::vehicle::{BogieModel, WheelForces, WheelResult};
 use serde::Serialize;
 
 /// The unknowns of a solution, for warm starts along a sweep.

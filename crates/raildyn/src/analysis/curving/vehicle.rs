@@ -26,10 +26,10 @@ use crate::analysis::simulation::track_frame::{Reference, TrackFrame};
 use crate::model::{Model, ModelError};
 use crate::numerics::newton::NewtonOptions;
 use crate::numerics::newton_dyn::{self, DynFailure, DynSystem};
-use crate::vehicle::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
-use crate::vehicle::layout::{Section, TrackLayout};
+use crate::track::layout::{Section, TrackLayout};
 use crate::vehicle::suspension::Nonlinear;
 use crate::vehicle::topology::{Ground, Side, Vehicle};
+use crate::vehicle::wheelset::dynamics::{WheelsetCache, WheelsetModel, WheelsetMotion};
 use crate::vehicle::{BogieModel, StabilityModel};
 use serde::Serialize;
 use std::cell::RefCell;
@@ -141,8 +141,8 @@ impl Equations<'_> {
 }
 
 /// A wheelset's equations that failed, as the curving error of wheelset `k` (from 0).
-fn dynamics_error(k: usize, e: crate::vehicle::dynamics::DynamicsError) -> CurvingError {
-    use crate::vehicle::dynamics::DynamicsError as D;
+fn dynamics_error(k: usize, e: crate::vehicle::wheelset::dynamics::DynamicsError) -> CurvingError {
+    use crate::vehicle::wheelset::dynamics::DynamicsError as D;
     match e {
         D::Geometry(source) => CurvingError::Geometry {
             wheelset: k + 1,

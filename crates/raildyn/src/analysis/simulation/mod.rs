@@ -1,5 +1,5 @@
 //! Nonlinear time-domain simulation of a wheelset on straight track (issue 13, first floor):
-//! the equations of `vehicle::dynamics` integrated by `numerics::ode` (Dormand–Prince 5(4)),
+//! the equations of `vehicle::wheelset::dynamics` integrated by `numerics::ode` (Dormand–Prince 5(4)),
 //! from an initial lateral offset at constant speed, the free wheelset or the one restrained by
 //! `[restraint]` springs to a frame moving at V.
 
@@ -16,7 +16,7 @@ pub use track_frame::TrackInput;
 
 use crate::model::{Model, ModelError};
 use crate::numerics::ode::{OdeError, OdeOptions, OdeStatistics};
-use crate::vehicle::dynamics::DynamicsError;
+use crate::vehicle::wheelset::dynamics::DynamicsError;
 use serde::Serialize;
 
 /// A run: speed, duration, the initial disturbance and the output step.
@@ -254,7 +254,7 @@ pub struct SystemHistory {
 /// Simulates `which` (free or restrained wheelset, bogie, 17-DOF vehicle) on straight track:
 /// its suspension and bodies as the linear system has them (springs and dampers are linear;
 /// with the wheelsets' matrices left out), each wheelset by its nonlinear equations
-/// ([`WheelsetModel::equations`](crate::vehicle::dynamics::WheelsetModel::equations)). The first wheelset starts at `initial_lateral_m`, everything
+/// ([`WheelsetModel::equations`](crate::vehicle::wheelset::dynamics::WheelsetModel::equations)). The first wheelset starts at `initial_lateral_m`, everything
 /// else at rest in the centre. `progress` is told the simulated time at every sample.
 pub fn simulate_system(
     model: &Model,

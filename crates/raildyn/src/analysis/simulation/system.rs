@@ -7,18 +7,18 @@ use super::track_frame::{Reference, TrackFrame, TrackInput};
 use super::{RunOutcome, SimulationError, SystemHistory, WheelsetRun, wheel_forces};
 use crate::model::Model;
 use crate::numerics::ode::integrate_active;
+use crate::track::irregularity::LateralAlignment;
+use crate::track::layout::TrackLayout;
 use crate::vehicle::BogieModel;
 use crate::vehicle::StabilityModel as S;
-use crate::vehicle::dynamics::{DynamicsError, WheelsetModel, WheelsetMotion};
-use crate::vehicle::irregularity::LateralAlignment;
-use crate::vehicle::layout::TrackLayout;
 use crate::vehicle::linear::LinearSystem;
 use crate::vehicle::suspension::Nonlinear;
 use crate::vehicle::topology::{Ground, Vehicle};
 use crate::vehicle::vertical::{AxleVertical, VerticalInputs};
+use crate::vehicle::wheelset::dynamics::{DynamicsError, WheelsetModel, WheelsetMotion};
 
 /// A wheelset's caches.
-pub(super) type WheelsetCaches = crate::vehicle::dynamics::WheelsetCache;
+pub(super) type WheelsetCaches = crate::vehicle::wheelset::dynamics::WheelsetCache;
 
 /// The motion of a wheelset relative to the track at `s` (m) at speed `v` (m/s).
 pub(super) fn relative(

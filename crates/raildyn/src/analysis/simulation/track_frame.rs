@@ -17,9 +17,9 @@
 //! level irregularity c(s) adds to h at each body's station (on straight track too: a straight
 //! layout then carries the frame).
 
-use crate::vehicle::GRAVITY_M_S2;
-use crate::vehicle::irregularity::LateralAlignment;
-use crate::vehicle::layout::TrackLayout;
+use crate::track::GRAVITY_M_S2;
+use crate::track::irregularity::LateralAlignment;
+use crate::track::layout::TrackLayout;
 use crate::vehicle::topology::BodyOnTrack;
 
 /// The track a run goes along: its designed layout (straight when `None`) and its lateral

@@ -3,8 +3,8 @@
 
 use super::system::relative;
 use super::{PATCH_COLUMNS, WHEEL_COLUMNS};
-use crate::vehicle::dynamics::{WheelsetModel, WheelsetMotion};
-use crate::vehicle::irregularity::LateralAlignment;
+use crate::track::irregularity::LateralAlignment;
+use crate::vehicle::wheelset::dynamics::{WheelsetModel, WheelsetMotion};
 
 /// Per wheelset of `state` (positions then velocities), carrying `loads[n]` (N) onto its rails:
 /// left and right Y/Q, left and right ΔQ/Q over its static half load, and ΣY
@@ -17,8 +17,8 @@ pub(super) fn wheel_force_row(
     state: &[f64],
     speed: f64,
     (caches, fallback): (
-        &mut [crate::vehicle::dynamics::WheelsetCache],
-        &[crate::vehicle::dynamics::WheelsetCache],
+        &mut [crate::vehicle::wheelset::dynamics::WheelsetCache],
+        &[crate::vehicle::wheelset::dynamics::WheelsetCache],
     ),
     alignment: Option<&LateralAlignment>,
     positions: &[f64],
@@ -46,7 +46,7 @@ pub(super) fn wheel_force_row(
         // integrator's (its last evaluation, near this state: in a fast flange impact the last
         // sample's can be too far), then from a cold one.
         let equations = w.with_load(loads[n]).and_then(|w| {
-            let at = |cache: &mut crate::vehicle::dynamics::WheelsetCache| {
+            let at = |cache: &mut crate::vehicle::wheelset::dynamics::WheelsetCache| {
                 w.equations_on_track(&m, speed, curvatures[n], gauge, cache)
             };
             at(&mut caches[n])

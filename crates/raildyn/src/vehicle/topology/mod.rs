@@ -428,7 +428,7 @@ impl Vehicle {
             roll_inertia_kg_m2: w.roll_inertia_kg_m2,
             spin_inertia_kg_m2: w.spin_inertia_kg_m2,
             yaw_inertia_kg_m2: w.yaw_inertia_kg_m2,
-            load_n: w.load_kg * crate::vehicle::GRAVITY_M_S2,
+            load_n: w.load_kg * crate::track::GRAVITY_M_S2,
         }
     }
 

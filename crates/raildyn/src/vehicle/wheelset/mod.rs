@@ -15,13 +15,20 @@
 //! With the yawed wheel's contact point behind the axle (`X_j` of the geometry) the slip is
 //! tangential, and `η_j = −α/cos δ_j` to first order.
 
-use super::Effects;
-pub use super::contact_cache::ContactCache;
-pub use super::motion::Motion;
+pub mod contact_cache;
+pub mod dynamics;
+mod dynamics_elastic;
+pub mod elastic;
+pub mod linear_elastic;
+pub mod motion;
+
 use crate::contact::elastic::MAX_PATCHES;
 use crate::contact::flange::FlangeContact;
 use crate::contact::{ContactCurvatures, WheelContact, WheelsetContact};
 use crate::creep::{CreepCoefficients, CreepError, CreepForces, CreepLaw, hertz_at_approach};
+use crate::vehicle::Effects;
+pub use crate::vehicle::wheelset::contact_cache::ContactCache;
+pub use crate::vehicle::wheelset::motion::Motion;
 use serde::Serialize;
 
 /// Where the creep coefficients of each contact come from.
@@ -202,7 +209,7 @@ impl WheelForces {
     }
 
     /// Back to [`WheelForces::none`], writing the options' tags only.
-    pub(super) fn clear(&mut self) {
+    pub(in crate::vehicle) fn clear(&mut self) {
         self.n = 0;
         self.points.iter_mut().for_each(|p| *p = None);
     }
@@ -232,7 +239,7 @@ impl WheelForces {
     }
 
     /// Points i and i + 1, mutable.
-    pub(super) fn pair_mut(
+    pub(in crate::vehicle) fn pair_mut(
         &mut self,
         i: usize,
     ) -> (Option<&mut WheelResult>, Option<&mut WheelResult>) {
@@ -305,7 +312,7 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// The wheelset's motion common to all its contact points: speed, curvature, the axle's
 /// direction, the spin and the angular velocity, the lateral position and the roll.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct Kinematics {
+pub(in crate::vehicle) struct Kinematics {
     v: f64,
     kc: f64,
     axle: [f64; 3],
@@ -320,7 +327,7 @@ pub(super) struct Kinematics {
 }
 
 impl Kinematics {
-    pub(super) fn new(
+    pub(in crate::vehicle) fn new(
         y: f64,
         yaw: f64,
         roll: f64,
@@ -358,7 +365,7 @@ impl Kinematics {
 
 /// Creepages and forces at one contact point of wheel `sigma` (+1 left, −1 right) carrying
 /// `normal` N (the module documentation has the frames).
-pub(super) fn point_forces(
+pub(in crate::vehicle) fn point_forces(
     k: &Kinematics,
     sigma: f64,
     w: &WheelContact,
@@ -374,7 +381,7 @@ pub(super) fn point_forces(
 /// [`point_forces`] with the contact angle's sine and cosine given (`[sin δ, cos δ]`, as an
 /// elastic patch keeps them).
 #[allow(clippy::too_many_arguments)]
-pub(super) fn point_forces_at(
+pub(in crate::vehicle) fn point_forces_at(
     k: &Kinematics,
     sigma: f64,
     w: &WheelContact,
@@ -473,7 +480,7 @@ fn flange_point(k: &Kinematics, sigma: f64, w: &WheelContact, normal: f64) -> Wh
 }
 
 /// The resultants of both wheels' contact points.
-pub(super) fn resultants(wheels: [WheelForces; 2], k: &Kinematics) -> WheelsetForces {
+pub(in crate::vehicle) fn resultants(wheels: [WheelForces; 2], k: &Kinematics) -> WheelsetForces {
     let mut out = WheelsetForces {
         wheels,
         ..WheelsetForces::none()
@@ -483,7 +490,7 @@ pub(super) fn resultants(wheels: [WheelForces; 2], k: &Kinematics) -> WheelsetFo
 }
 
 /// [`resultants`] of the wheels already in `out`, written into it.
-pub(super) fn resultants_in_place(out: &mut WheelsetForces, k: &Kinematics) {
+pub(in crate::vehicle) fn resultants_in_place(out: &mut WheelsetForces, k: &Kinematics) {
     let mut force = [0.0; 3];
     let mut moment = [0.0; 3];
     for w in out.wheels.iter().flat_map(|w| w.iter()) {

@@ -11,9 +11,9 @@ use crate::analysis::simulation::{
 use crate::config::{Config, Param};
 use crate::model::Model;
 use crate::study::figure::{Colour, Figure, Line, Series};
-use crate::study::report::StudyError;
+use crate::study::paper::report::StudyError;
+use crate::track::layout::TrackLayout;
 use crate::vehicle::StabilityModel;
-use crate::vehicle::layout::TrackLayout;
 use serde::Serialize;
 
 /// The curve's radius, m (left-hand).
@@ -57,7 +57,7 @@ pub struct CurveEntrySection {
 /// as the profile-curving section chooses: `profile_curving::section_law`).
 pub fn curve_entry_section(cfg: &Config) -> Result<(CurveEntrySection, Vec<Figure>), StudyError> {
     let curve = cfg.with(Param::TrackCurveRadiusM, RADIUS_M)?;
-    let (curve, law, law_note) = super::profile_curving::section_law(&curve)?;
+    let (curve, law, law_note) = crate::study::paper::profile_curving::section_law(&curve)?;
     entry_run(curve, law, law_note).map_err(StudyError::CurveEntry)
 }
 

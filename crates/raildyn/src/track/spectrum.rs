@@ -19,8 +19,8 @@
 //! 2014), written here in four lines so that a seed gives the same track in every version and
 //! on every platform, which a crate's generator does not promise across its releases.
 
-use super::irregularity::LateralAlignment;
 use crate::invalid::InvalidInput;
+use crate::track::irregularity::LateralAlignment;
 use std::f64::consts::PI;
 
 /// A spectral density of the ORE B176 form.

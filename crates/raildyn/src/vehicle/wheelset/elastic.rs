@@ -2,14 +2,14 @@
 //! patch's creepages and forces, blended toward their union where a valley cuts two patches
 //! only partly (docs/model.md §12.3).
 
-use super::Effects;
-use super::contact_cache::ContactCache;
-use super::wheelset::{
+use crate::contact::WheelContact;
+use crate::contact::elastic::WheelPatches;
+use crate::vehicle::Effects;
+use crate::vehicle::wheelset::contact_cache::ContactCache;
+use crate::vehicle::wheelset::{
     CreepModel, Kinematics, Motion, WheelResult, WheelsetError, WheelsetForces, point_forces_at,
     resultants_in_place,
 };
-use crate::contact::WheelContact;
-use crate::contact::elastic::WheelPatches;
 
 /// How far a wheel sinks vertically into its rail under `wheel_load_n` N at the rigid contact
 /// `wheel`: Hertz's approach along the normal for its curvatures (the lateral sum held to at

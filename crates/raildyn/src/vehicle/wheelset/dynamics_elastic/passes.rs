@@ -11,7 +11,7 @@ use super::{
     STALL_TOLERANCE, no_balance, step,
 };
 use crate::contact::elastic::WheelPatches;
-use crate::vehicle::dynamics::{DynamicsError, WheelsetModel, contact_point_at};
+use crate::vehicle::wheelset::dynamics::{DynamicsError, WheelsetModel, contact_point_at};
 
 /// Passes at most.
 const MAX_PASSES: usize = 8;

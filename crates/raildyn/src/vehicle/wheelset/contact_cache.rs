@@ -2,10 +2,10 @@
 //! coefficients kept between calls at the same curvatures (finite-difference Jacobians, the
 //! time domain's passes), rescaled by the load where only the load changed.
 
-use super::wheelset::{CoefficientSource, CreepModel, WheelResult, WheelsetCreepError};
 use crate::contact::ContactCurvatures;
 use crate::creep::kalker::shear_modulus;
 use crate::creep::{CreepCoefficients, CreepForces, CreepInput, hertz, kalker_coefficients};
+use crate::vehicle::wheelset::{CoefficientSource, CreepModel, WheelResult, WheelsetCreepError};
 
 /// The ellipse and coefficients of one contact, kept to skip Hertz and Kalker when the same
 /// contact (curvatures and load) comes again, as in finite-difference Jacobians.

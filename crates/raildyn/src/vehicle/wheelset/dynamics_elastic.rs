@@ -15,13 +15,17 @@
 //! inertia's share of the mass, are the rigid geometry's (`z_q·q̇`, `Γ_q·q̇`): they differ from
 //! the elastic ones by the change of the contact's deflection along the motion.
 
-use super::dynamics::{DynamicsError, WheelsetEquations, WheelsetModel, WheelsetMotion};
-use super::wheelset::{Motion, WheelsetForces};
-use super::wheelset_elastic::{ElasticState, elastic_wheelset_forces_into, static_sink_m};
 use crate::contact::elastic::{ElasticProfileContact, ElasticScratch, WheelPatches, WheelsetPose};
 use crate::contact::flange::FLANGE_CONTACT_ANGLE_RAD;
 use crate::contact::{ContactError, WheelsetContact};
 use crate::numerics::dense;
+use crate::vehicle::wheelset::dynamics::{
+    DynamicsError, WheelsetEquations, WheelsetModel, WheelsetMotion,
+};
+use crate::vehicle::wheelset::elastic::{
+    ElasticState, elastic_wheelset_forces_into, static_sink_m,
+};
+use crate::vehicle::wheelset::{Motion, WheelsetForces};
 use std::cell::RefCell;
 
 mod passes;
@@ -125,7 +129,7 @@ pub(crate) struct ElasticWarm {
 }
 
 /// What the elastic equations take from the rigid evaluation at `(y, α)`.
-pub(super) struct RigidStart<'c> {
+pub(in crate::vehicle) struct RigidStart<'c> {
     /// The rigid contact at `(y, α)`: the balance's starting pose.
     pub contact: &'c WheelsetContact,
     /// `Γ_q = (∂ψ/∂y, ∂ψ/∂α)` of the rigid geometry.
@@ -472,7 +476,7 @@ impl WheelsetModel<'_> {
 
     /// The equations of motion in elastic contact at `m`, speed `V` (m/s), from the rigid
     /// evaluation `rigid` (module documentation).
-    pub(super) fn elastic_equations(
+    pub(in crate::vehicle) fn elastic_equations(
         &self,
         elastic: &ElasticProfileContact,
         m: &WheelsetMotion,
@@ -560,7 +564,7 @@ impl WheelsetModel<'_> {
         // With z and ψ coordinates of their own, the generalised forces on y and α are the
         // rails' lateral force and yaw moment about the centre: the resultants, which carry a
         // partly cut pair's blend toward its union (its force and its moment with the union's
-        // lever arm, `wheelset_elastic::blend`). Summing each patch's own force on its own lever
+        // lever arm, `wheelset::elastic::blend`). Summing each patch's own force on its own lever
         // arm instead (`contact_forces`) left out the blend's moment: 25 N·m of the leading
         // wheelset's yaw moment at 1 000 m on a 1.439 m gauge, 0.3 % of its yaw in equilibrium
         // (docs/model.md §13.4).

@@ -3,8 +3,6 @@
 //! flange takes the contact, at 1:20, 1:40 and 1:∞; with roll: the contact table's harmonic
 //! linearisation at 3 mm and the bogie's critical speed on it; the contact angle versus y at 1:40.
 
-use super::figure::{Colour, Line, Series};
-use super::report::StudyError;
 use crate::config::{Config, Param};
 use crate::contact::ContactGeometry;
 use crate::contact::conicity::{ConicityMethod, DeltaR};
@@ -12,6 +10,8 @@ use crate::contact::rigid_profile::search::no_roll_delta_r;
 use crate::contact::rigid_profile::wheelset::ContactTable;
 use crate::model::{self, Model};
 use crate::profile::track;
+use crate::study::figure::{Colour, Line, Series};
+use crate::study::paper::report::StudyError;
 use crate::vehicle::StabilityModel;
 use serde::Serialize;
 

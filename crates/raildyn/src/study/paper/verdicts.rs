@@ -1,8 +1,8 @@
 //! The paper's claims, each checked against the study's data (its figures' series and Table 1).
 
-use super::paper_curving::{CurvingFigure, CurvingPoint};
-use super::paper_stability::StabilityCurve;
-use super::report::{Table1Row, Verdict};
+use crate::study::paper::curving::{CurvingFigure, CurvingPoint};
+use crate::study::paper::report::{Table1Row, Verdict};
+use crate::study::paper::stability::StabilityCurve;
 
 fn monotone(v: &[f64], increasing: bool) -> bool {
     v.windows(2)

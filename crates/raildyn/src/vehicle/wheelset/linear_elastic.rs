@@ -1,5 +1,5 @@
 //! The wheelset's linear matrices in elastic multi-point contact: the Jacobian of its nonlinear
-//! equations of motion (`vehicle::dynamics`, elastic contact on real profiles) at the centred
+//! equations of motion (`vehicle::wheelset::dynamics`, elastic contact on real profiles) at the centred
 //! state, in the form of the linear models (`vehicle::linear`, paper §3):
 //! `M·q̈ + (C_c/V + V·C_g)·q̇ + K·q = 0`.
 //!
@@ -18,8 +18,10 @@
 //! Each evaluation starts its balance cold (a fresh cache), so the matrices do not depend on the
 //! order of the evaluations.
 
-use super::dynamics::{DynamicsError, WheelsetCache, WheelsetModel, WheelsetMotion};
-use super::linear::WheelsetMatrices;
+use crate::vehicle::linear::WheelsetMatrices;
+use crate::vehicle::wheelset::dynamics::{
+    DynamicsError, WheelsetCache, WheelsetModel, WheelsetMotion,
+};
 
 /// The speeds `V₁`, `V₂` at which `D(V)` is taken, m/s (any two distinct positive speeds give
 /// the same `C_c` and `C_g` for a law linear at small creepage; 20 and 60 m/s span the speeds

@@ -3,10 +3,10 @@
 //! colour per conicity, crosses where the wheelset is unstable at any speed) and the free
 //! wheelset's root locus.
 
-use super::figure::{Colour, Figure, Line, Series};
-use super::paper_curving::{CurvingFigure, CurvingPoint};
-use super::paper_stability::StabilityCurve;
-use super::report::StudyError;
+use crate::study::figure::{Colour, Figure, Line, Series};
+use crate::study::paper::curving::{CurvingFigure, CurvingPoint};
+use crate::study::paper::report::StudyError;
+use crate::study::paper::stability::StabilityCurve;
 
 /// A quantity of a curving point with its legend name.
 type Quantity = (&'static str, fn(&CurvingPoint) -> f64);
@@ -31,7 +31,7 @@ fn curving_series(fig: &CurvingFigure, pick: &[Quantity], scale: f64) -> Vec<Ser
 /// The critical speed per β of each conicity at one load: a gap where the wheelset is unstable at
 /// any speed, marked by crosses on the β axis — a marker series after the lines, one per
 /// conicity in its colour.
-pub(super) fn vc_series(curves: &[StabilityCurve], load: f64) -> Vec<Series> {
+pub(in crate::study) fn vc_series(curves: &[StabilityCurve], load: f64) -> Vec<Series> {
     let mut lines = Vec::new();
     let mut marks = Vec::new();
     for (k, c) in curves.iter().filter(|c| c.load_kg == load).enumerate() {
@@ -71,7 +71,7 @@ pub(super) fn vc_series(curves: &[StabilityCurve], load: f64) -> Vec<Series> {
     lines
 }
 
-pub(super) fn figure(
+pub(in crate::study) fn figure(
     id: &str,
     title: String,
     x: &str,
@@ -95,7 +95,7 @@ pub(super) fn figure(
 
 /// Figures 5–9 from the curving sweeps; the flangeway clearance `clearance_m` sets Fig. 9's
 /// range.
-pub(super) fn curving_figures(figs: &[CurvingFigure], clearance_m: f64) -> Vec<Figure> {
+pub(in crate::study) fn curving_figures(figs: &[CurvingFigure], clearance_m: f64) -> Vec<Figure> {
     let (f5, f6, f7) = (&figs[0], &figs[1], &figs[2]);
     let y11: Quantity = ("y*11", |p| p.y_star_leading_outward_m);
     let y12: Quantity = ("y*12", |p| p.y_star_trailing_outward_m);
@@ -206,7 +206,7 @@ fn tread_range(
 
 /// The free wheelset's least-damped eigenvalue over 1–60 m/s: its real part (1/s) and, in a
 /// figure of its own, its frequency (Hz), the critical speed marked in both.
-pub(super) fn locus_figures(
+pub(in crate::study) fn locus_figures(
     free: &crate::vehicle::linear::LinearSystem,
     critical_m_s: Option<f64>,
 ) -> Result<[Figure; 2], StudyError> {

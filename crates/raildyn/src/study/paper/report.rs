@@ -4,19 +4,19 @@
 //! Markdown, SVG/PNG and CSV, or a notebook) only lays it out; every label that names a
 //! parameter (W, β, γe) is taken from the configuration the study ran on.
 
-use super::figure::{Figure, grouped};
-use super::paper_curving::{PAPER_BETAS_DEG, paper_figures};
-use super::paper_profiles::{ProfileSection, profile_section};
-use super::paper_stability::{
-    PAPER_CONICITIES, StabilityPoint, TABLE1_BETA_RAD, TABLE1_VC_M_S, critical_speed_vs_inclination,
-};
-use super::profile_curving::{ProfileCurving, profile_curving};
-use super::report_figures::{curving_figures, figure, locus_figures, vc_series};
-use super::report_verdicts::verdicts;
 use crate::analysis::stability::{CriticalSpeed, StabilityError};
 use crate::config::{Config, ConfigError, Param};
 use crate::contact::{ContactError, TreadShape, TwoArcConstants};
 use crate::model::{self, Model, ModelError};
+use crate::study::figure::{Figure, grouped};
+use crate::study::paper::curving::{PAPER_BETAS_DEG, paper_figures};
+use crate::study::paper::figures::{curving_figures, figure, locus_figures, vc_series};
+use crate::study::paper::profile_curving::{ProfileCurving, profile_curving};
+use crate::study::paper::profiles::{ProfileSection, profile_section};
+use crate::study::paper::stability::{
+    PAPER_CONICITIES, StabilityPoint, TABLE1_BETA_RAD, TABLE1_VC_M_S, critical_speed_vs_inclination,
+};
+use crate::study::paper::verdicts::verdicts;
 use crate::vehicle::StabilityModel;
 use serde::Serialize;
 
@@ -167,9 +167,9 @@ pub struct PaperStudy {
     pub profile_curving: ProfileCurving,
     /// Nonlinear hunting of the bogie (its figures are among `figures`); `None` when the bogie
     /// has no linear critical speed in 1–300 m/s.
-    pub hunting: Option<super::hunting_section::HuntingSection>,
+    pub hunting: Option<crate::study::paper::hunting_section::HuntingSection>,
     /// The bogie's curve entry in the time domain (its figures are among `figures`).
-    pub curve_entry: super::curve_entry_section::CurveEntrySection,
+    pub curve_entry: crate::study::paper::curve_entry_section::CurveEntrySection,
 }
 
 /// The search range of the free wheelset's critical speed in Figures 10–11 and Table 1, m/s.
@@ -295,8 +295,9 @@ pub fn paper_study(cfg: &Config) -> Result<PaperStudy, StudyError> {
     // The two time-domain sections side by side (the curve entry is one run; the hunting
     // section's own runs share the cores between them): independent, so the same numbers.
     let (hunting, entry) = std::thread::scope(|scope| {
-        let entry = scope.spawn(|| super::curve_entry_section::curve_entry_section(cfg));
-        let hunting = super::hunting_section::hunting_section(&free_model);
+        let entry =
+            scope.spawn(|| crate::study::paper::curve_entry_section::curve_entry_section(cfg));
+        let hunting = crate::study::paper::hunting_section::hunting_section(&free_model);
         let entry = entry
             .join()
             .unwrap_or_else(|panic| std::panic::resume_unwind(panic));

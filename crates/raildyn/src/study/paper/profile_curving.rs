@@ -4,11 +4,11 @@
 //! wheels' Y/Q against Nadal's limit of S1002's 70° flank, the axles' ΣY against Prud'homme's
 //! limit, and where the leading wheelset runs in flange contact.
 
-use super::figure::{Colour, Figure, Line, Series};
-use super::report::StudyError;
 use crate::analysis::curving::{self, CurveCase, CurvingResult};
 use crate::config::{Config, CreepLawName, Param, ParamValue};
 use crate::model::Model;
+use crate::study::figure::{Colour, Figure, Line, Series};
+use crate::study::paper::report::StudyError;
 use serde::Serialize;
 
 /// The radii of the section, m: 100 to 3,000 m by 25 m.
@@ -155,7 +155,7 @@ fn inclination(
 }
 
 /// The creep law of the section: the config's unless it is the linear one (module doc).
-pub(super) fn section_law(
+pub(in crate::study) fn section_law(
     cfg: &Config,
 ) -> Result<(Config, &'static str, Option<String>), StudyError> {
     let law = cfg.creep_law();

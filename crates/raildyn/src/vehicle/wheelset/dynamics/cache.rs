@@ -10,8 +10,8 @@ use crate::vehicle::wheelset::ContactCache;
 pub struct WheelsetCache {
     /// Left and right wheels' contact caches (the rigid contact's).
     pub wheels: [Option<ContactCache>; 2],
-    pub(in crate::vehicle) elastic: Option<crate::vehicle::dynamics_elastic::ElasticWarm>,
-    pub(in crate::vehicle) precision: crate::vehicle::dynamics_elastic::Precision,
+    pub(in crate::vehicle) elastic: Option<crate::vehicle::wheelset::dynamics_elastic::ElasticWarm>,
+    pub(in crate::vehicle) precision: crate::vehicle::wheelset::dynamics_elastic::Precision,
 }
 
 impl WheelsetCache {
@@ -21,7 +21,7 @@ impl WheelsetCache {
     /// step-size control). The rigid contact's equations are the same with either.
     pub fn for_output() -> Self {
         Self {
-            precision: crate::vehicle::dynamics_elastic::Precision::Output,
+            precision: crate::vehicle::wheelset::dynamics_elastic::Precision::Output,
             ..Self::default()
         }
     }
@@ -39,7 +39,7 @@ impl WheelsetCache {
     /// balanced to round-off (the equations of motion take two passes).
     pub fn steady() -> Self {
         Self {
-            precision: crate::vehicle::dynamics_elastic::Precision::Steady,
+            precision: crate::vehicle::wheelset::dynamics_elastic::Precision::Steady,
             ..Self::default()
         }
     }

@@ -19,17 +19,17 @@
 //! - the spin's gyroscopic moments (`H = Iy·Ω·ŷ_w`, `Ω = V/r0`): `Q_α −= Iy·Ω·ψ̇` and, the roll
 //!   equation's `Iy·Ω·α̇` carried by the tied roll, `Q_q += Γ_q·Iy·Ω·α̇`.
 //!
-//! Linearised at the centre this is the linear model of [`super::linear`] (the test
+//! Linearised at the centre this is the linear model of [`crate::vehicle::linear`] (the test
 //! `the_generalised_forces_linearise_to_the_linear_model` compares the Jacobians).
 
-use super::Effects;
-use super::linear::WheelsetInertia;
-use super::wheelset::{
-    ContactCache, CreepModel, Motion, WheelsetError, WheelsetForces, WheelsetState, wheelset_forces,
-};
 use crate::contact::elastic::ElasticProfileContact;
 use crate::contact::flange::FlangeContact;
 use crate::contact::{ContactError, ContactGeometry, WheelContact};
+use crate::vehicle::Effects;
+use crate::vehicle::linear::WheelsetInertia;
+use crate::vehicle::wheelset::{
+    ContactCache, CreepModel, Motion, WheelsetError, WheelsetForces, WheelsetState, wheelset_forces,
+};
 pub use cache::WheelsetCache;
 use tread_loads::{normal_loads, with_creep};
 
@@ -69,7 +69,7 @@ pub enum DynamicsError {
         load_n: f64,
     },
     /// The elastic contact's balance failed with the more loaded wheel on its flange: the wheel
-    /// climbs it (`vehicle::dynamics_elastic`; a derailment by flange climbing, or a flange
+    /// climbs it (`vehicle::wheelset::dynamics_elastic`; a derailment by flange climbing, or a flange
     /// impact beyond the quasi-static height and roll).
     #[error(
         "flange climb: the {wheel} wheel runs up its flange (its heaviest contact at {:.3} rad, \
@@ -153,7 +153,7 @@ pub struct WheelsetModel<'a> {
     pub flange: Option<&'a FlangeContact>,
     /// The elastic multi-point contact of real profiles, where it is used: then every patch
     /// carries its own normal force and the height and roll balance the load
-    /// (`vehicle::dynamics_elastic`); `geometry` is its rigid start.
+    /// (`vehicle::wheelset::dynamics_elastic`); `geometry` is its rigid start.
     pub elastic: Option<&'a ElasticProfileContact>,
 }
 
@@ -165,13 +165,17 @@ const STEP: f64 = 1e-6;
 
 /// The contact point of wheel `sigma` from the wheelset centre, rolled by `roll` (as
 /// `wheelset::point_forces` places it).
-pub(super) fn contact_point(sigma: f64, w: &WheelContact, roll: f64) -> [f64; 3] {
+pub(in crate::vehicle) fn contact_point(sigma: f64, w: &WheelContact, roll: f64) -> [f64; 3] {
     contact_point_at(sigma, w, roll.sin_cos())
 }
 
 /// [`contact_point`] from the roll's `(sin ψ, cos ψ)` (taken once for all the patches).
 #[inline]
-pub(super) fn contact_point_at(sigma: f64, w: &WheelContact, (sp, cp): (f64, f64)) -> [f64; 3] {
+pub(in crate::vehicle) fn contact_point_at(
+    sigma: f64,
+    w: &WheelContact,
+    (sp, cp): (f64, f64),
+) -> [f64; 3] {
     let e = sigma * w.lateral_position_m;
     [
         w.longitudinal_position_m,
@@ -199,7 +203,7 @@ impl<'a> WheelsetModel<'a> {
 
     /// The wheelset of `bogie` (its geometry, creep model, effects, the analytic flange and
     /// the elastic contact where they are used) with the masses and load `inertia`.
-    pub fn of_bogie(bogie: &'a super::BogieModel, inertia: WheelsetInertia) -> Self {
+    pub fn of_bogie(bogie: &'a crate::vehicle::BogieModel, inertia: WheelsetInertia) -> Self {
         Self {
             geometry: bogie.geometry.as_ref(),
             inertia,
@@ -240,7 +244,7 @@ impl WheelsetModel<'_> {
     /// slip by `Ω·(â × d)` and its spin by `Ω·â·n̂`.
     /// `all_points`: every contact point's (the elastic contact's patches); else each wheel's
     /// first (the rigid tread's; the analytic flange is frictionless).
-    pub(super) fn axle_moment_slope(
+    pub(in crate::vehicle) fn axle_moment_slope(
         &self,
         contact: &WheelsetForces,
         yaw: f64,
@@ -293,7 +297,7 @@ impl WheelsetModel<'_> {
     /// creep force only (its normal force is the constraint's), of a flange point its whole
     /// force. (The elastic contact's, with height and roll coordinates of their own, are the
     /// resultants: `dynamics_elastic`.)
-    pub(super) fn contact_forces(
+    pub(in crate::vehicle) fn contact_forces(
         &self,
         contact: &WheelsetForces,
         roll: f64,
@@ -375,7 +379,7 @@ impl WheelsetModel<'_> {
     }
 
     /// `M = (m + Ix·Γ_y², Iz + Ix·Γ_α²)` for the roll derivatives `roll_q = Γ_q`.
-    pub(super) fn mass(&self, roll_q: [f64; 2]) -> [f64; 2] {
+    pub(in crate::vehicle) fn mass(&self, roll_q: [f64; 2]) -> [f64; 2] {
         let w = &self.inertia;
         let [roll_y, roll_a] = roll_q;
         [
@@ -440,7 +444,7 @@ impl WheelsetModel<'_> {
             ..Motion::steady(speed_m_s, curvature_per_m)
         };
         if let Some(elastic) = self.elastic {
-            let rigid = super::dynamics_elastic::RigidStart {
+            let rigid = crate::vehicle::wheelset::dynamics_elastic::RigidStart {
                 contact: &c,
                 roll_q: [roll_y, roll_a],
                 motion,
@@ -511,7 +515,8 @@ impl WheelsetModel<'_> {
             )
         };
         let mut state = state;
-        let steady = cache.precision == super::dynamics_elastic::Precision::Steady;
+        let steady =
+            cache.precision == crate::vehicle::wheelset::dynamics_elastic::Precision::Steady;
         let caches = &mut cache.wheels;
         let mut contact = forces(&state, caches)?;
         for pass in 0.. {
