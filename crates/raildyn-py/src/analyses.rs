@@ -460,10 +460,10 @@ pub fn report<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let cfg = config.get();
     let written = crate::interrupt::interruptible(py, || {
-        raildyn_cli::commands::report::write_report(&cfg.config, &out_dir)
+        raildyn_report::report::write_report(&cfg.config, &out_dir)
     })?
     .map_err(|e| {
-        if e.downcast_ref::<raildyn_cli::UsageError>().is_some() {
+        if e.downcast_ref::<raildyn_report::UsageError>().is_some() {
             errors::input(e.to_string())
         } else {
             errors::RaildynError::new_err(format!("{e:#}"))

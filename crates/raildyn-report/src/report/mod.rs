@@ -1,11 +1,10 @@
-//! `raildyn report`: the paper's whole study (`raildyn::study::paper::report::paper_study`) rendered as
-//! a self-contained HTML page, Markdown, SVG and PNG figures and CSV data, with a summary on
-//! standard output.
+//! The paper's whole study (`raildyn::study::paper::report::paper_study`) rendered as a
+//! self-contained HTML page, Markdown, SVG and PNG figures and CSV data, with the summary that
+//! `raildyn report` prints.
 
 mod html;
 mod markdown;
 
-use super::load_config;
 use crate::UsageError;
 use crate::output::Num;
 use crate::plot::{png, svg};
@@ -14,15 +13,6 @@ use raildyn::study::paper::report::{PaperStudy, StudyError, paper_study};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-
-/// Options of `raildyn report`.
-#[derive(Debug, clap::Args)]
-pub struct Args {
-    /// Folder for index.html, report.md, the figures (SVG and PNG) and their data (CSV); created
-    /// if missing, files replaced atomically.
-    #[arg(long, default_value = "report", value_name = "DIR")]
-    out: PathBuf,
-}
 
 /// The paper's loaded wheelset, kg (Table 1's W): labels say when the study ran at another load.
 const PAPER_LOAD_KG: f64 = 17_000.0;
@@ -154,14 +144,6 @@ fn study_error(e: StudyError) -> anyhow::Error {
         StudyError::Profiles(_) | StudyError::Hunting(_) => anyhow::Error::new(e),
         other => UsageError(other.to_string()).into(),
     }
-}
-
-/// Runs the command.
-pub fn run(given: &super::Given, args: &Args) -> anyhow::Result<()> {
-    let cfg = load_config(given)?;
-    let written = write_report(&cfg, &args.out)?;
-    print!("{}", written.summary);
-    Ok(())
 }
 
 /// What [`write_report`] wrote.
