@@ -1,8 +1,8 @@
 //! raildyn for Python (`import raildyn`): the library's analyses with NumPy arrays in and out.
 //!
 //! This crate is the binding only: every number comes from the `raildyn` library (and the
-//! report's rendering from `raildyn-report`, as the binary's), called with the GIL released. The Python
-//! side (`python/raildyn/__init__.py`) adds the pandas DataFrame of a sweep and its blocks on a
+//! report's rendering from `raildyn-report`, as the binary's), called with the GIL released.
+//! The Python side (`python/raildyn/__init__.py`) adds the pandas DataFrame of a sweep and its blocks on a
 //! Dask cluster.
 
 mod analyses;
