@@ -214,16 +214,22 @@ fn series<'py>(py: Python<'py>, history: &SystemHistory) -> PyResult<Bound<'py, 
     series.set_item("distance_m", history.distance_m.clone().into_pyarray(py))?;
     series.set_item("speed_m_s", history.speed_m_s.clone().into_pyarray(py))?;
     let n_states = history.states.first().map_or(0, Vec::len);
-    for (j, name) in history.columns().iter().enumerate() {
-        let col: Vec<f64> = if j < n_states {
-            history.states.iter().map(|s| s[j]).collect()
-        } else {
-            history
-                .wheel_forces
-                .iter()
-                .map(|f| f[j - n_states])
-                .collect()
-        };
+    let columns = history.columns();
+    let (states, forces) = columns.split_at(n_states.min(columns.len()));
+    for (j, name) in states.iter().enumerate() {
+        let col: Vec<f64> = history.states.iter().map(|s| s[j]).collect();
+        series.set_item(name, col.into_pyarray(py))?;
+    }
+    // Each wheelset's record field by field (its fields are the columns' names after
+    // `wheelsetN.`).
+    let fields = raildyn::analysis::simulation::WheelsetRecord::FIELDS.len();
+    for (j, name) in forces.iter().enumerate() {
+        let (n, f) = (j / fields, j % fields);
+        let col: Vec<f64> = history
+            .wheel_forces
+            .iter()
+            .map(|w| w.get(n).map_or(f64::NAN, |r| r.values()[f]))
+            .collect();
         series.set_item(name, col.into_pyarray(py))?;
     }
     Ok(series)

@@ -162,7 +162,12 @@ fn the_vehicle_settles_in_the_curve() {
     let d = end.len() / 2;
     assert!(end[d..].iter().all(|v| v.abs() < 1e-4), "{end:?}");
     assert!(end[9] < end[11] && end[13] < end[15], "{end:?}");
-    assert!(h.wheel_forces.iter().flatten().all(|v| v.is_finite()));
+    assert!(
+        h.wheel_forces
+            .iter()
+            .flatten()
+            .all(|w| w.values().iter().all(|v| v.is_finite()))
+    );
     let (_, b) = entry(&c, StabilityModel::Bogie);
     let bogie = b.states.last().unwrap();
     assert!(
@@ -190,7 +195,7 @@ fn the_force_summary_says_which_wheelset_flanged_and_when() {
                 flanges[n],
                 "R = {radius}: {f:?}"
             );
-            let last = h.wheel_forces.last().unwrap()[13 * n + 4].abs();
+            let last = h.wheel_forces.last().unwrap()[n].sum_y_n.abs();
             assert!(
                 f.max_abs_sum_y_n >= last && f.max_y_over_q.is_finite(),
                 "{f:?}"

@@ -111,16 +111,14 @@ fn assert_settles_on(radius: f64, widening: f64, table: bool) {
         assert!(summary.flange_contact_from_s.is_some(), "{summary:?}");
         // Its patches in the output: the right wheel's, by contact angle from the tread, one
         // at the flange (≥ 0.5 rad) carrying more than the static wheel load.
-        use raildyn::analysis::simulation::{PATCH_COLUMNS, wheel_column::LEFT_PATCHES};
-        let row = h.wheel_forces.last().unwrap();
-        let right = &row[LEFT_PATCHES + 2 * PATCH_COLUMNS..LEFT_PATCHES + 4 * PATCH_COLUMNS];
+        let right = h.wheel_forces.last().unwrap()[0].patches(1);
         let flange = right
-            .chunks(2)
-            .find(|p| p[1] >= 0.5)
+            .iter()
+            .find(|p| p.contact_angle_rad >= 0.5)
             .unwrap_or_else(|| panic!("no flange patch: {right:?}"));
         let q0 = 0.5 * model.bogie().unwrap().bogie.axle_load_n;
-        assert!(flange[0] > q0, "{right:?} against Q0 = {q0} N");
-        assert!(right.chunks(2).all(|p| p[0] >= 0.0), "{right:?}");
+        assert!(flange.normal_n > q0, "{right:?} against Q0 = {q0} N");
+        assert!(right.iter().all(|p| p.normal_n >= 0.0), "{right:?}");
     }
 }
 

@@ -6,7 +6,9 @@
 //! derived by hand here (not taken from raildyn): a level `w(s) = W·sin(2π·s/L)` at speed V
 //! excites at ω = 2π·V/L, each axle with the phase of its own position.
 
-use raildyn::analysis::simulation::{SystemHistory, TrackInput, WheelsetRun, simulate_on_track};
+use raildyn::analysis::simulation::{
+    SystemHistory, TrackInput, WheelsetRecord, WheelsetRun, simulate_on_track,
+};
 use raildyn::config::Config;
 use raildyn::model::Model;
 use raildyn::track::irregularity::LateralAlignment;
@@ -82,9 +84,13 @@ fn dof(h: &SystemHistory, name: &str) -> usize {
     h.dofs.iter().position(|d| d == name).unwrap()
 }
 
-fn column(h: &SystemHistory, wheelset: usize, col: usize) -> impl Fn(usize) -> f64 + '_ {
-    let w = raildyn::analysis::simulation::WHEEL_COLUMNS;
-    move |i| h.wheel_forces[i][wheelset * w + col]
+/// A wheelset's field `f` of its record (`WheelsetRecord`) over the samples.
+fn column(
+    h: &SystemHistory,
+    wheelset: usize,
+    f: fn(&WheelsetRecord) -> f64,
+) -> impl Fn(usize) -> f64 + '_ {
+    move |i| f(&h.wheel_forces[i][wheelset])
 }
 
 /// The bogie model's frame (its body moving straight at a constant height) over a level whose
@@ -157,7 +163,9 @@ fn a_bogie_bounces_on_its_primary_as_the_closed_form_says_and_loads_its_wheels()
         let dp = (dp.0 - mw * omega * omega, dp.1);
         let expected = abs(dp) * w / 2.0 / q0;
         for wheelset in 0..2 {
-            for col in [2, 3] {
+            let delta_q: [fn(&WheelsetRecord) -> f64; 2] =
+                [|w| w.left_delta_q_over_q, |w| w.right_delta_q_over_q];
+            for col in delta_q {
                 let got = abs(phasor(&h, &column(&h, wheelset, col), omega, 2.0, 3.0));
                 assert!(
                     (got - expected).abs() < 1e-3 * expected,
@@ -364,7 +372,13 @@ fn a_lone_wheelset_s_load_changes_by_its_own_inertia_only() {
         &harmonic_level(amp, wave, 100.0),
     );
     assert_eq!(h.dofs.len(), 2);
-    let got = abs(phasor(&h, &column(&h, 0, 2), omega, 0.5, 1.0));
+    let got = abs(phasor(
+        &h,
+        &column(&h, 0, |w| w.left_delta_q_over_q),
+        omega,
+        0.5,
+        1.0,
+    ));
     let expected = mw * omega * omega * amp / 2.0 / q0;
     assert!(
         (got - expected).abs() < 1e-3 * expected,

@@ -215,7 +215,8 @@ struct Report<'a> {
     columns: Vec<String>,
     time_s: &'a [f64],
     states: &'a [Vec<f64>],
-    wheel_forces: &'a [Vec<f64>],
+    /// Per sample, each wheelset's record's fields in the order of the columns.
+    wheel_forces: Vec<Vec<f64>>,
 }
 
 fn csv(h: &SystemHistory) -> String {
@@ -225,7 +226,7 @@ fn csv(h: &SystemHistory) -> String {
         s.push_str(&c);
     }
     s.push('\n');
-    for (i, (state, forces)) in h.states.iter().zip(&h.wheel_forces).enumerate() {
+    for (i, state) in h.states.iter().enumerate() {
         let _ = write!(
             s,
             "{},{},{}",
@@ -233,8 +234,8 @@ fn csv(h: &SystemHistory) -> String {
             Num(h.distance_m[i]),
             Num(h.speed_m_s[i])
         );
-        for v in state.iter().chain(forces) {
-            let _ = write!(s, ",{}", Num(*v));
+        for v in state.iter().copied().chain(h.wheel_force_values(i)) {
+            let _ = write!(s, ",{}", Num(v));
         }
         s.push('\n');
     }
@@ -393,7 +394,7 @@ fn write_history(
                 columns: history.columns(),
                 time_s: &history.time_s,
                 states: &history.states,
-                wheel_forces: &history.wheel_forces,
+                wheel_forces: history.wheel_force_rows(),
             })? + "\n"),
             args.out.as_deref(),
         ),
@@ -544,7 +545,6 @@ fn table(
     );
     s.push_str(&envelope_lines(&summary, speed));
     if let (Some(state), Some(forces)) = (history.states.last(), history.wheel_forces.last()) {
-        use raildyn::analysis::simulation::wheel_column as c;
         let (iy, ia) = history.wheelsets[0];
         let _ = writeln!(
             s,
@@ -552,9 +552,9 @@ fn table(
             history.distance_m.last().copied().unwrap_or(0.0),
             unsigned_zero(state[iy] * 1e3, 4),
             unsigned_zero(state[ia] * 1e3, 4),
-            forces[c::LEFT_Y_OVER_Q],
-            forces[c::RIGHT_Y_OVER_Q],
-            unsigned_zero(forces[c::SUM_Y] * 1e-3, 2)
+            forces[0].left_y_over_q,
+            forces[0].right_y_over_q,
+            unsigned_zero(forces[0].sum_y_n * 1e-3, 2)
         );
     }
     s.push_str(&bounce_line(history));

@@ -40,6 +40,7 @@ pub fn parquet(h: &SystemHistory) -> anyhow::Result<Vec<u8>> {
         .build();
     let mut writer = SerializedFileWriter::new(Vec::new(), schema, Arc::new(properties))?;
     let n_states = h.states.first().map_or(0, Vec::len);
+    let fields = raildyn::analysis::simulation::WheelsetRecord::FIELDS.len();
     let mut group = writer.next_row_group()?;
     let mut values = Vec::with_capacity(h.time_s.len());
     let mut levels = Vec::with_capacity(h.time_s.len());
@@ -52,7 +53,10 @@ pub fn parquet(h: &SystemHistory) -> anyhow::Result<Vec<u8>> {
                 1 => h.distance_m[k],
                 2 => h.speed_m_s[k],
                 _ if j - 3 < n_states => h.states[k][j - 3],
-                _ => h.wheel_forces[k][j - 3 - n_states],
+                _ => {
+                    let f = j - 3 - n_states;
+                    h.wheel_forces[k][f / fields].values()[f % fields]
+                }
             };
             if v.is_finite() {
                 values.push(v);

@@ -4,10 +4,13 @@
 //! `[restraint]` springs to a frame moving at V.
 
 mod columns;
+mod record;
 mod summary;
 mod system;
 pub(crate) mod track_frame;
 mod wheel_forces;
+
+pub use record::{PATCH_COLUMNS, PatchRecord, WheelsetRecord};
 
 pub(crate) use summary::summarise;
 pub use summary::{FLANGE_CONTACT_ANGLE_RAD, RESOLUTION_M, WheelsetForceSummary, WheelsetSummary};
@@ -173,12 +176,7 @@ impl SystemHistory {
     /// Per wheelset (from the front): its largest Y/Q, |ΣY| and unloading over the run, and
     /// when it flanged.
     pub fn force_summaries(&self) -> Vec<WheelsetForceSummary> {
-        summary::force_summaries(
-            &self.time_s,
-            &self.wheel_forces,
-            self.wheelsets.len(),
-            WHEEL_COLUMNS,
-        )
+        summary::force_summaries(&self.time_s, &self.wheel_forces, self.wheelsets.len())
     }
 
     /// Per body with bounce and pitch (a run over a vertical level, `vehicle::vertical`): its
@@ -238,15 +236,9 @@ pub struct SystemHistory {
     pub distance_m: Vec<f64>,
     /// Per sample: the positions of `dofs` (m, rad), then their velocities (m/s, rad/s).
     pub states: Vec<Vec<f64>>,
-    /// Per sample and wheelset: the left and right wheels' Y/Q (Y toward the field side, as
-    /// the derailment quotient takes it), ΔQ/Q (the change of the vertical force over the
-    /// static W/2) and the axle's ΣY (N, the wheelset's lateral force on the track, +y left),
-    /// then per wheel the rail's lateral and vertical force on it (N, track frame, +y left, +z
-    /// up), its wear number Tγ (N, over its contact points) and the largest contact angle of
-    /// its contact points (rad; the flange's where it touches), then each wheel's contact
-    /// patches' normal force and contact angle: [`WHEEL_COLUMNS`] numbers a wheelset
-    /// ([`SystemHistory::columns`] names them).
-    pub wheel_forces: Vec<Vec<f64>>,
+    /// Per sample, per wheelset from the front: its wheels' quotients and forces, one typed
+    /// record whose fields are the columns ([`WheelsetRecord`]).
+    pub wheel_forces: Vec<Vec<WheelsetRecord>>,
     /// Steps, rejections, evaluations.
     pub statistics: OdeStatistics,
 }
@@ -346,35 +338,4 @@ pub fn simulate_on_track_until_stopped(
         };
     }
     sized!(8, 16, 24, 32, 48, 64, 96, 128, 192)
-}
-
-/// Contact patches per wheel in [`SystemHistory::wheel_forces`] (tread, flange root, flange).
-pub const PATCH_COLUMNS: usize = 3;
-
-/// Columns per wheelset of [`SystemHistory::wheel_forces`]: left Y/Q, right Y/Q, left ΔQ/Q,
-/// right ΔQ/Q, ΣY, then per wheel (left, right) its lateral force, vertical force, Tγ and
-/// largest contact angle, then per wheel its [`PATCH_COLUMNS`] patches' normal force (N) and
-/// contact angle (rad), by contact angle from the tread, zeros where it has fewer.
-pub const WHEEL_COLUMNS: usize = 13 + 2 * 2 * PATCH_COLUMNS;
-
-/// Where each of a wheelset's [`WHEEL_COLUMNS`] sits in its block of
-/// [`SystemHistory::wheel_forces`] (the order [`SystemHistory::columns`] names them in).
-pub mod wheel_column {
-    /// Left wheel's Y/Q.
-    pub const LEFT_Y_OVER_Q: usize = 0;
-    /// Right wheel's Y/Q.
-    pub const RIGHT_Y_OVER_Q: usize = 1;
-    /// Left wheel's ΔQ/Q.
-    pub const LEFT_DELTA_Q_OVER_Q: usize = 2;
-    /// Right wheel's ΔQ/Q.
-    pub const RIGHT_DELTA_Q_OVER_Q: usize = 3;
-    /// The axle's ΣY (+y left), N.
-    pub const SUM_Y: usize = 4;
-    /// Left wheel's largest contact angle, rad.
-    pub const LEFT_CONTACT_ANGLE: usize = 8;
-    /// Right wheel's largest contact angle, rad.
-    pub const RIGHT_CONTACT_ANGLE: usize = 12;
-    /// The left wheel's first patch's normal force, N (then its contact angle, then the next
-    /// patch's); the right wheel's follow the left's `2·PATCH_COLUMNS`.
-    pub const LEFT_PATCHES: usize = 13;
 }

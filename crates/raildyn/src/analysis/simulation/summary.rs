@@ -2,6 +2,7 @@
 //! from the peaks of the second half the envelope's rate, the frequency and whether the motion
 //! decays, grows or holds.
 
+use super::WheelsetRecord;
 use serde::Serialize;
 
 /// What a run did, in a few numbers.
@@ -133,29 +134,26 @@ pub struct WheelsetForceSummary {
 /// 6.5 mm; the analytic flange is at `contact.flange_angle_rad` (70° by default).
 pub const FLANGE_CONTACT_ANGLE_RAD: f64 = 0.5;
 
-/// Per wheelset, from `wheel_forces` rows of `columns` numbers a wheelset (in the order of
-/// [`super::wheel_column`]) at `t`.
+/// Per wheelset, from the `wheel_forces` of each sample at `t`.
 pub(crate) fn force_summaries(
     t: &[f64],
-    wheel_forces: &[Vec<f64>],
+    wheel_forces: &[Vec<WheelsetRecord>],
     wheelsets: usize,
-    columns: usize,
 ) -> Vec<WheelsetForceSummary> {
-    use super::wheel_column as c;
     (0..wheelsets)
         .map(|n| {
-            let at =
-                |row: &Vec<f64>, k: usize| row.get(n * columns + k).copied().unwrap_or(f64::NAN);
-            let finite_max = |f: &dyn Fn(&Vec<f64>) -> f64| {
+            let at = |row: &Vec<WheelsetRecord>| row.get(n).copied().unwrap_or(WheelsetRecord::NAN);
+            let finite_max = |f: &dyn Fn(&Vec<WheelsetRecord>) -> f64| {
                 wheel_forces
                     .iter()
                     .map(f)
                     .filter(|v| v.is_finite())
                     .fold(f64::NEG_INFINITY, f64::max)
             };
-            let flanged = |row: &Vec<f64>| {
-                at(row, c::LEFT_CONTACT_ANGLE) >= FLANGE_CONTACT_ANGLE_RAD
-                    || at(row, c::RIGHT_CONTACT_ANGLE) >= FLANGE_CONTACT_ANGLE_RAD
+            let flanged = |row: &Vec<WheelsetRecord>| {
+                let w = at(row);
+                w.left_contact_angle_rad >= FLANGE_CONTACT_ANGLE_RAD
+                    || w.right_contact_angle_rad >= FLANGE_CONTACT_ANGLE_RAD
             };
             let first = t
                 .iter()
@@ -165,11 +163,13 @@ pub(crate) fn force_summaries(
             let count = wheel_forces.iter().filter(|row| flanged(row)).count();
             WheelsetForceSummary {
                 max_y_over_q: finite_max(&|r| {
-                    at(r, c::LEFT_Y_OVER_Q).max(at(r, c::RIGHT_Y_OVER_Q))
+                    let w = at(r);
+                    w.left_y_over_q.max(w.right_y_over_q)
                 }),
-                max_abs_sum_y_n: finite_max(&|r| at(r, c::SUM_Y).abs()),
+                max_abs_sum_y_n: finite_max(&|r| at(r).sum_y_n.abs()),
                 max_unloading: finite_max(&|r| {
-                    (-at(r, c::LEFT_DELTA_Q_OVER_Q)).max(-at(r, c::RIGHT_DELTA_Q_OVER_Q))
+                    let w = at(r);
+                    (-w.left_delta_q_over_q).max(-w.right_delta_q_over_q)
                 }),
                 flange_contact_from_s: first,
                 flange_contact_share: if wheel_forces.is_empty() {

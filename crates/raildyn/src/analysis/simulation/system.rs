@@ -287,7 +287,7 @@ impl<'a> SystemEquations<'a> {
         s: &[f64],
         caches: &mut [WheelsetCaches],
         fallback: &[WheelsetCaches],
-    ) -> Vec<f64> {
+    ) -> Vec<super::WheelsetRecord> {
         // The state without its padding.
         let s = &s[..2 * self.structure.n()];
         let at = self.run.distance_at(t);
@@ -391,10 +391,7 @@ pub(super) fn run_system<const N: usize>(
             // The samples just before the stop whose wheel forces could not be evaluated (a
             // sample is interpolated between steps: a state the failing balance may not hold)
             // are left out, so that no row carries the failed evaluation's NaN.
-            let failed = |row: &Vec<f64>| {
-                row.chunks(super::WHEEL_COLUMNS)
-                    .any(|w| w[super::wheel_column::SUM_Y].is_nan())
-            };
+            let failed = |row: &Vec<super::WheelsetRecord>| row.iter().any(|w| w.failed());
             while h.wheel_forces.last().is_some_and(failed) {
                 h.time_s.pop();
                 h.speed_m_s.pop();

@@ -2,7 +2,7 @@
 //! [`SystemHistory::wheel_forces`](super::SystemHistory::wheel_forces).
 
 use super::system::relative;
-use super::{PATCH_COLUMNS, WHEEL_COLUMNS};
+use super::{PATCH_COLUMNS, PatchRecord, WheelsetRecord};
 use crate::track::irregularity::LateralAlignment;
 use crate::vehicle::wheelset::dynamics::{WheelsetModel, WheelsetMotion};
 
@@ -24,9 +24,9 @@ pub(super) fn wheel_force_row(
     positions: &[f64],
     curvatures: &[f64],
     loads: &[f64],
-) -> Vec<f64> {
+) -> Vec<WheelsetRecord> {
     let d = state.len() / 2;
-    let mut row = Vec::with_capacity(WHEEL_COLUMNS * wheelsets.len());
+    let mut row = Vec::with_capacity(wheelsets.len());
     for (n, &(iy, ia)) in wheelsets.iter().enumerate() {
         let w = &models[n];
         let q0 = 0.5 * w.inertia.load_n;
@@ -78,26 +78,29 @@ pub(super) fn wheel_force_row(
                         .map(|p| p.contact.contact_angle_rad.abs())
                         .fold(0.0f64, f64::max)
                 };
-                row.extend([
-                    quotient(l, 1.0),
-                    quotient(r, -1.0),
-                    (l[2] - q0) / q0,
-                    (r[2] - q0) / q0,
-                    -(l[1] + r[1]),
-                    l[1],
-                    l[2],
-                    t_gamma(&e.contact.wheels[0]),
-                    angle(&e.contact.wheels[0]),
-                    r[1],
-                    r[2],
-                    t_gamma(&e.contact.wheels[1]),
-                    angle(&e.contact.wheels[1]),
-                ]);
-                for wheel in &e.contact.wheels {
-                    row.extend(patch_columns(wheel));
+                let [lw, rw] = &e.contact.wheels;
+                let mut sample = WheelsetRecord {
+                    left_y_over_q: quotient(l, 1.0),
+                    right_y_over_q: quotient(r, -1.0),
+                    left_delta_q_over_q: (l[2] - q0) / q0,
+                    right_delta_q_over_q: (r[2] - q0) / q0,
+                    sum_y_n: -(l[1] + r[1]),
+                    left_lateral_force_n: l[1],
+                    left_vertical_force_n: l[2],
+                    left_t_gamma_n: t_gamma(lw),
+                    left_contact_angle_rad: angle(lw),
+                    right_lateral_force_n: r[1],
+                    right_vertical_force_n: r[2],
+                    right_t_gamma_n: t_gamma(rw),
+                    right_contact_angle_rad: angle(rw),
+                    ..WheelsetRecord::NAN
+                };
+                for (k, wheel) in [lw, rw].into_iter().enumerate() {
+                    sample.set_patches(k, patches(wheel));
                 }
+                row.push(sample);
             }
-            Err(_) => row.extend([f64::NAN; WHEEL_COLUMNS]),
+            Err(_) => row.push(WheelsetRecord::NAN),
         }
     }
     row
@@ -105,7 +108,7 @@ pub(super) fn wheel_force_row(
 
 /// A wheel's [`PATCH_COLUMNS`] most loaded contact points by contact angle from the tread:
 /// each one's normal force (N) and contact angle (rad), zeros where it has fewer.
-fn patch_columns(wheel: &crate::vehicle::WheelForces) -> [f64; 2 * PATCH_COLUMNS] {
+fn patches(wheel: &crate::vehicle::WheelForces) -> [PatchRecord; PATCH_COLUMNS] {
     // (contact angle, normal force) of every point; a wheel has at most a handful.
     let mut points = [(0.0f64, 0.0f64); 8];
     let mut n = 0;
@@ -117,10 +120,12 @@ fn patch_columns(wheel: &crate::vehicle::WheelForces) -> [f64; 2 * PATCH_COLUMNS
     points.sort_by(|a, b| b.1.total_cmp(&a.1));
     let kept = &mut points[..n.min(PATCH_COLUMNS)];
     kept.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut out = [0.0; 2 * PATCH_COLUMNS];
+    let mut out = [PatchRecord::default(); PATCH_COLUMNS];
     for (k, (angle, normal)) in kept.iter().enumerate() {
-        out[2 * k] = *normal;
-        out[2 * k + 1] = *angle;
+        out[k] = PatchRecord {
+            normal_n: *normal,
+            contact_angle_rad: *angle,
+        };
     }
     out
 }

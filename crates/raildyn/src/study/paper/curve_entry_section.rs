@@ -6,7 +6,7 @@
 use crate::analysis::curving;
 use crate::analysis::curving::CurvingResult;
 use crate::analysis::simulation::{
-    SimulationError, SystemHistory, TrackInput, WHEEL_COLUMNS, WheelsetRun, simulate_on_track,
+    SimulationError, SystemHistory, TrackInput, WheelsetRun, simulate_on_track,
 };
 use crate::config::{Config, Param};
 use crate::model::Model;
@@ -110,11 +110,10 @@ fn entry_run(
     };
     let limit =
         |label: &str, v: Option<f64>| constant(label, v, duration_s, Colour::Limit, Line::Dotted);
-    use crate::analysis::simulation::wheel_column::{RIGHT_Y_OVER_Q, SUM_Y};
     // The left-hand curve's outer wheel is the right one (steady curving's wheel 1).
     let outer = 1;
-    let yq = |k: usize| h.wheel_forces[k][RIGHT_Y_OVER_Q];
-    let sum_y = |k: usize, axle: usize| -h.wheel_forces[k][WHEEL_COLUMNS * axle + SUM_Y] * 1e-3;
+    let yq = |k: usize| h.wheel_forces[k][0].right_y_over_q;
+    let sum_y = |k: usize, axle: usize| -h.wheel_forces[k][axle].sum_y_n * 1e-3;
     let title = format!("R = {RADIUS_M:.0} m, V = {speed} m/s");
     let figure = |id, what, y_label, series, columns| {
         entry_figure(&title, [id, what, y_label, columns], series)
