@@ -3,8 +3,11 @@
 //! Run: `cargo bench -p raildyn --bench contact`. Figures go in docs/PERFORMANCE.md.
 
 use divan::{Bencher, black_box};
+use raildyn::contact::elastic::{
+    ElasticProfileContact, ElasticScratch, Evaluation, Route, WheelPatches, WheelsetPose,
+};
 use raildyn::contact::{
-    ContactGeometry, TwoArc, TwoArcExact, TwoArcLinear, contact_table, symmetric_grid,
+    ContactError, ContactGeometry, TwoArc, TwoArcExact, TwoArcLinear, contact_table, symmetric_grid,
 };
 
 fn main() {
@@ -72,7 +75,7 @@ fn elastic_wheel_direct(b: Bencher, y: f64) {
         yaw_rad: 0.0,
     };
     let mut scratch = raildyn::contact::elastic::ElasticScratch::default();
-    b.bench_local(|| e.wheel(1.0, black_box(&pose), &mut scratch).unwrap());
+    b.bench_local(|| wheel(e, 1.0, black_box(&pose), &mut scratch).unwrap());
 }
 
 /// Issue 12: the elastic contact of one wheel from its table (`contact.elastic_table`), S1002
@@ -101,9 +104,9 @@ fn elastic_wheel_table(b: Bencher, (y, table): (f64, bool)) {
     };
     let mut scratch = raildyn::contact::elastic::ElasticScratch::default();
     // The nodes the pose needs, built before the timing.
-    e.wheel(1.0, &pose, &mut scratch).unwrap();
-    e.wheel(-1.0, &pose, &mut scratch).unwrap();
-    b.bench_local(|| e.wheel(-1.0, black_box(&pose), &mut scratch).unwrap());
+    wheel(e, 1.0, &pose, &mut scratch).unwrap();
+    wheel(e, -1.0, &pose, &mut scratch).unwrap();
+    b.bench_local(|| wheel(e, -1.0, black_box(&pose), &mut scratch).unwrap());
 }
 
 /// Issue 14 item 2: EN 15302 Annex B for 56 amplitudes (1.0–6.5 mm by 0.1 mm) on the Annex E
@@ -136,4 +139,17 @@ fn conicity_56_amplitudes(b: Bencher, case: &str) {
             })
             .sum::<f64>()
     });
+}
+
+/// Wheel `sigma`'s patches at `pose` (the contact's one evaluation, for one wheel).
+fn wheel(
+    e: &ElasticProfileContact,
+    sigma: f64,
+    pose: &WheelsetPose,
+    scratch: &mut ElasticScratch,
+) -> Result<WheelPatches, ContactError> {
+    let mut out = [WheelPatches::NONE; 2];
+    let how = Evaluation::one(sigma, Route::Table);
+    e.evaluate(pose, &how, scratch, &mut out)?;
+    Ok(out[usize::from(sigma < 0.0)])
 }

@@ -1,12 +1,13 @@
 //! The tabulated elastic contact (`contact.elastic_table`, docs/model.md §12.9) against the
 //! direct strip search it tabulates. The reference is raildyn's own direct search
-//! (`ElasticProfileContact::wheel_direct`, itself validated against Hertz and the rigid contact
-//! in `contact::elastic` and against CONTACT in `manchester_a22.rs`): these tests check the
-//! table's interpolation, not the contact model.
+//! (`ElasticProfileContact::evaluate` by `Route::Direct`, itself validated against Hertz and
+//! the rigid contact in `contact::elastic` and against CONTACT in `manchester_a22.rs`): these
+//! tests check the table's interpolation, not the contact model.
 
 use raildyn::config::load;
+use raildyn::contact::ContactError;
 use raildyn::contact::elastic::{
-    ElasticProfileContact, ElasticScratch, WheelPatches, WheelsetPose,
+    ElasticProfileContact, ElasticScratch, Evaluation, Route, WheelPatches, WheelsetPose,
 };
 use raildyn::model::elastic_contact;
 
@@ -60,11 +61,11 @@ fn the_table_agrees_with_the_direct_search() {
                     for sigma in [1.0, -1.0] {
                         // Poses the profiles do not describe (a wheel sunk to a profile's end)
                         // are the direct search's error, and the table's.
-                        let Ok(a) = direct.wheel(sigma, &p, &mut s) else {
-                            assert!(table.wheel(sigma, &p, &mut s).is_err());
+                        let Ok(a) = wheel(&direct, sigma, &p, &mut s) else {
+                            assert!(wheel(&table, sigma, &p, &mut s).is_err());
                             continue;
                         };
-                        let b = table.wheel(sigma, &p, &mut s).unwrap();
+                        let b = wheel(&table, sigma, &p, &mut s).unwrap();
                         let (na, nb) = (a.normal_force_n(), b.normal_force_n());
                         let e = (na - nb).abs() / na.max(5e3);
                         load = load.max(e);
@@ -106,8 +107,8 @@ fn the_table_is_continuous() {
         let (mut top, mut worst, mut last) = (0.0f64, 0.0f64, None::<f64>);
         for i in 0..=600 {
             let p = pose(&table, from + i as f64 * 1e-6, 4e-5, 0.0);
-            let a = direct.wheel(sigma, &p, &mut s).unwrap().normal_force_n();
-            let b = table.wheel(sigma, &p, &mut s).unwrap().normal_force_n();
+            let a = wheel(&direct, sigma, &p, &mut s).unwrap().normal_force_n();
+            let b = wheel(&table, sigma, &p, &mut s).unwrap().normal_force_n();
             top = top.max(a);
             if let Some(l) = last {
                 worst = worst.max((b - a - l).abs());
@@ -129,13 +130,13 @@ fn the_table_does_not_depend_on_the_order_of_its_calls() {
     let (first, later) = (contact("1:40", true), contact("1:40", true));
     let mut s = ElasticScratch::default();
     let p = pose(&first, 3.21e-3, 5e-5, 2e-5);
-    let a = first.wheel(1.0, &p, &mut s).unwrap();
+    let a = wheel(&first, 1.0, &p, &mut s).unwrap();
     for i in 0..100 {
         let q = pose(&later, -5e-3 + i as f64 * 1.1e-4, 3e-5, 0.0);
-        later.wheel(1.0, &q, &mut s).unwrap();
-        later.wheel(-1.0, &q, &mut s).unwrap();
+        wheel(&later, 1.0, &q, &mut s).unwrap();
+        wheel(&later, -1.0, &q, &mut s).unwrap();
     }
-    assert_eq!(a, later.wheel(1.0, &p, &mut s).unwrap());
+    assert_eq!(a, wheel(&later, 1.0, &p, &mut s).unwrap());
 }
 
 /// Away from the rigid roll (a wide gauge, a wheel unloading), where the table blends its roll
@@ -153,10 +154,10 @@ fn the_table_holds_away_from_the_rigid_roll() {
             for sink in [1e-5, 4e-5] {
                 let p = pose(&direct, y, sink, dr);
                 for sigma in [1.0, -1.0] {
-                    let Ok(a) = direct.wheel(sigma, &p, &mut s) else {
+                    let Ok(a) = wheel(&direct, sigma, &p, &mut s) else {
                         continue;
                     };
-                    let b = table.wheel(sigma, &p, &mut s).unwrap();
+                    let b = wheel(&table, sigma, &p, &mut s).unwrap();
                     let (na, nb) = (a.normal_force_n(), b.normal_force_n());
                     load = load.max((na - nb).abs() / na.max(5e3));
                 }
@@ -184,8 +185,8 @@ fn beyond_the_table_the_direct_search_answers() {
                 };
                 for sigma in [1.0, -1.0] {
                     let (a, b) = (
-                        direct.wheel(sigma, &p, &mut s),
-                        table.wheel(sigma, &p, &mut s),
+                        wheel(&direct, sigma, &p, &mut s),
+                        wheel(&table, sigma, &p, &mut s),
                     );
                     assert_eq!(a.is_ok(), b.is_ok(), "y {y} roll {roll} z {z} σ {sigma}");
                 }
@@ -216,4 +217,17 @@ fn the_table_gives_the_same_runs_on_any_thread_count() {
             .install(|| hunting::bifurcation(&model, &settings, &[56.0, 60.0, 64.0]).unwrap())
     };
     assert_eq!(run(1), run(2));
+}
+
+/// Wheel `sigma`'s patches at `pose` (the contact's one evaluation, for one wheel).
+fn wheel(
+    e: &ElasticProfileContact,
+    sigma: f64,
+    pose: &WheelsetPose,
+    scratch: &mut ElasticScratch,
+) -> Result<WheelPatches, ContactError> {
+    let mut out = [WheelPatches::NONE; 2];
+    let how = Evaluation::one(sigma, Route::Table);
+    e.evaluate(pose, &how, scratch, &mut out)?;
+    Ok(out[usize::from(sigma < 0.0)])
 }

@@ -7,7 +7,9 @@
 
 use crate::analysis::curving::CurvingPatch;
 use crate::contact::ContactError;
-use crate::contact::elastic::{ElasticProfileContact, ElasticScratch, WheelPatches, WheelsetPose};
+use crate::contact::elastic::{
+    ElasticProfileContact, ElasticScratch, Evaluation, Route, WheelPatches, WheelsetPose,
+};
 use crate::invalid::InvalidInput;
 use crate::numerics::bracket::{BracketError, illinois};
 use crate::vehicle::{
@@ -198,12 +200,15 @@ pub fn solve(
                 roll_rad: roll,
                 yaw_rad: case.yaw_rad,
             };
-            let p = elastic
-                .wheel_direct(sigma, &pose, scratch)
+            let how = Evaluation::one(sigma, Route::Direct);
+            let mut out = [WheelPatches::NONE; 2];
+            elastic
+                .evaluate(&pose, &how, scratch, &mut out)
                 .map_err(|source| LoadedContactError::Geometry {
                     wheel: side,
                     source,
                 })?;
+            let p = out[j];
             let both = if j == 0 {
                 [&p, &WheelPatches::NONE]
             } else {

@@ -10,7 +10,7 @@
 //! (forces over the axle load, moments over axle load × e0).
 
 use super::CurvingError;
-use crate::contact::elastic::{WheelPatches, WheelsetPose};
+use crate::contact::elastic::{Evaluation, Route, WheelPatches, WheelsetPose};
 use crate::numerics::newton::NewtonSystem;
 use crate::vehicle::wheelset::elastic::elastic_wheelset_forces_reusing;
 use crate::vehicle::{
@@ -286,14 +286,22 @@ impl Equations<'_> {
                 patches[0].set_yaw(1.0, yaw);
                 patches[1].set_yaw(-1.0, yaw);
             }
-            None => elastic
-                .wheels_for_curving_into(
-                    &pose,
-                    self.tabulated,
-                    &mut self.gaps.borrow_mut(),
-                    patches,
-                )
-                .map_err(geometry)?,
+            None => {
+                // A cold solve's first stage from the table (its failing cells split), then
+                // the direct search.
+                let route = if self.tabulated {
+                    Route::Split
+                } else {
+                    Route::Direct
+                };
+                let how = Evaluation {
+                    route,
+                    ..Default::default()
+                };
+                elastic
+                    .evaluate(&pose, &how, &mut self.gaps.borrow_mut(), patches)
+                    .map_err(geometry)?
+            }
         }
         let state = ElasticState {
             y_m: y,

@@ -78,15 +78,61 @@ pub struct ElasticProfileContact {
     tables: Option<Box<[WheelTable; 2]>>,
 }
 
-/// How a wheel is evaluated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Route {
-    /// The direct strip search.
+/// How a wheel's patches are found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Route {
+    /// The direct strip search, whether or not the contact is tabulated.
     Direct,
-    /// The table where it has the pose (failing cells halved once), else the direct search.
+    /// The table where it has the pose (failing cells halved once), else the direct search:
+    /// the time domain's (a contact built without a table searches directly).
+    #[default]
     Table,
-    /// The same with failing cells halved down to [`MAX_SPLITS`] times.
+    /// The same with failing cells halved down to [`MAX_SPLITS`] times: the first stage of a
+    /// cold curving solve (more poses from the table, with steps of its error between the
+    /// parts that a time integrator's balance does not take; docs/model.md §12.9).
     Split,
+}
+
+/// Which wheels an evaluation writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Wheels {
+    /// Both, left into `out[0]`, right into `out[1]`.
+    #[default]
+    Both,
+    /// The left wheel (σ = +1) into `out[0]`; `out[1]` is left as it was.
+    Left,
+    /// The right wheel (σ = −1) into `out[1]`; `out[0]` is left as it was.
+    Right,
+}
+
+impl Wheels {
+    /// The one wheel of side `sigma` (+1 left, −1 right).
+    pub fn of(sigma: f64) -> Self {
+        if sigma > 0.0 { Self::Left } else { Self::Right }
+    }
+}
+
+/// The options of [`ElasticProfileContact::evaluate`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Evaluation {
+    /// How the patches are found (from the table by default).
+    pub route: Route,
+    /// Which wheels (both by default).
+    pub wheels: Wheels,
+    /// How much the track's gauge exceeds the nominal one, m (+ wider: each rail moved outward
+    /// by half of it; 0 by default).
+    pub widening_m: f64,
+}
+
+impl Evaluation {
+    /// Wheel `sigma` (+1 left, −1 right) alone by `route`, on the nominal gauge.
+    pub fn one(sigma: f64, route: Route) -> Self {
+        Self {
+            route,
+            wheels: Wheels::of(sigma),
+            widening_m: 0.0,
+        }
+    }
 }
 
 impl ElasticProfileContact {
@@ -152,117 +198,29 @@ impl ElasticProfileContact {
         self.z_centre
     }
 
-    /// The patches of wheel `sigma` (+1 left, −1 right) at `pose`; `scratch` is reused across
-    /// calls. An interpenetration that reaches the end of a profile is an error: the contact
-    /// would lie beyond what the profiles describe.
-    pub fn wheel(
-        &self,
-        sigma: f64,
-        pose: &WheelsetPose,
-        scratch: &mut ElasticScratch,
-    ) -> Result<WheelPatches, ContactError> {
-        self.wheel_on_gauge(sigma, pose, 0.0, scratch)
-    }
-
-    /// [`ElasticProfileContact::wheel`] on a track whose gauge exceeds the nominal one by
-    /// `widening_m` (m, + wider: each rail moved outward by half of it).
-    pub fn wheel_on_gauge(
-        &self,
-        sigma: f64,
-        pose: &WheelsetPose,
-        widening_m: f64,
-        scratch: &mut ElasticScratch,
-    ) -> Result<WheelPatches, ContactError> {
-        let mut out = WheelPatches::NONE;
-        self.wheel_on_gauge_into(sigma, pose, widening_m, scratch, &mut out)?;
-        Ok(out)
-    }
-
-    /// [`ElasticProfileContact::wheel_on_gauge`] into `out` (a time integrator's buffer: a
-    /// wheel's patches are about 1 kB, which a return by value copies). On an error `out` holds
-    /// no meaningful patches.
-    pub fn wheel_on_gauge_into(
-        &self,
-        sigma: f64,
-        pose: &WheelsetPose,
-        widening_m: f64,
-        scratch: &mut ElasticScratch,
-        out: &mut WheelPatches,
-    ) -> Result<(), ContactError> {
-        let roll = pose.roll_rad.sin_cos();
-        self.wheel_by(sigma, pose, widening_m, scratch, (Route::Table, roll), out)
-    }
-
-    /// Both wheels' patches (left, right) into `out`, as
-    /// [`ElasticProfileContact::wheel_on_gauge_into`] gives each (the roll's sine and cosine
-    /// taken once).
-    pub fn wheels_on_gauge_into(
+    /// The one evaluation: the patches of the wheels `how` asks for at `pose` into `out` (left,
+    /// right; a wheel's patches are about 1 kB, so a time integrator keeps them in a buffer),
+    /// by `how`'s route on a gauge widened by `how.widening_m`; `scratch` is reused across calls.
+    /// An interpenetration that reaches the end of a profile is an error (the contact would lie
+    /// beyond what the profiles describe); on an error `out` holds no meaningful patches.
+    pub fn evaluate(
         &self,
         pose: &WheelsetPose,
-        widening_m: f64,
+        how: &Evaluation,
         scratch: &mut ElasticScratch,
         out: &mut [WheelPatches; 2],
     ) -> Result<(), ContactError> {
-        self.wheels_by(pose, widening_m, Route::Table, scratch, out)
-    }
-
-    /// [`ElasticProfileContact::wheel`] by the direct strip search, whether or not the contact
-    /// is tabulated.
-    pub fn wheel_direct(
-        &self,
-        sigma: f64,
-        pose: &WheelsetPose,
-        scratch: &mut ElasticScratch,
-    ) -> Result<WheelPatches, ContactError> {
-        self.wheel_routed(sigma, pose, scratch, Route::Direct)
-    }
-
-    /// Both wheels' patches (left, right) at `pose` into `out` for steady curving's two
-    /// stages. With `split`, from the table with its failing cells split down to
-    /// [`MAX_SPLITS`] halvings instead of one (the first stage: more poses from the table, with
-    /// steps of its error between the parts that a time integrator's balance does not take;
-    /// docs/model.md §12.9); else by the direct strip search, as
-    /// [`ElasticProfileContact::wheel_direct`] gives each. On an error `out` holds no
-    /// meaningful patches.
-    pub fn wheels_for_curving_into(
-        &self,
-        pose: &WheelsetPose,
-        split: bool,
-        scratch: &mut ElasticScratch,
-        out: &mut [WheelPatches; 2],
-    ) -> Result<(), ContactError> {
-        let route = if split { Route::Split } else { Route::Direct };
-        self.wheels_by(pose, 0.0, route, scratch, out)
-    }
-
-    /// Both wheels' patches (left, right) at `pose` into `out` by `route`, the roll's sine and
-    /// cosine taken once.
-    fn wheels_by(
-        &self,
-        pose: &WheelsetPose,
-        widening_m: f64,
-        route: Route,
-        scratch: &mut ElasticScratch,
-        out: &mut [WheelPatches; 2],
-    ) -> Result<(), ContactError> {
+        // The roll's sine and cosine taken once for both wheels.
         let roll = pose.roll_rad.sin_cos();
         let [left, right] = out;
-        self.wheel_by(1.0, pose, widening_m, scratch, (route, roll), left)?;
-        self.wheel_by(-1.0, pose, widening_m, scratch, (route, roll), right)
-    }
-
-    /// Wheel `sigma`'s patches at `pose` on the nominal gauge, by `route`, returned.
-    fn wheel_routed(
-        &self,
-        sigma: f64,
-        pose: &WheelsetPose,
-        scratch: &mut ElasticScratch,
-        route: Route,
-    ) -> Result<WheelPatches, ContactError> {
-        let mut out = WheelPatches::NONE;
-        let roll = pose.roll_rad.sin_cos();
-        self.wheel_by(sigma, pose, 0.0, scratch, (route, roll), &mut out)?;
-        Ok(out)
+        let at = (how.route, roll);
+        if how.wheels != Wheels::Right {
+            self.wheel_by(1.0, pose, how.widening_m, scratch, at, left)?;
+        }
+        if how.wheels != Wheels::Left {
+            self.wheel_by(-1.0, pose, how.widening_m, scratch, at, right)?;
+        }
+        Ok(())
     }
 
     /// Wheel `sigma`'s patches at `pose` into `out` by `route` (the table where the route
@@ -455,7 +413,7 @@ mod tests {
         let arc = crate::contact::TwoArc::from_conicity(r0, e0, rp, delta0, 0.2).unwrap();
         let r = arc.wheel_radius();
         let (s, c) = delta0.sin_cos();
-        let wheel: Vec<(f64, f64)> = (-600..=600)
+        let wheel_profile: Vec<(f64, f64)> = (-600..=600)
             .map(|i| {
                 let sw = i as f64 * 5e-5;
                 (sw, -r * c + (r * r - (sw - r * s).powi(2)).sqrt())
@@ -468,7 +426,7 @@ mod tests {
             })
             .collect();
         let ws = ProfileWheelset::new(
-            Profile::new(&wheel).unwrap(),
+            Profile::new(&wheel_profile).unwrap(),
             Profile::new(&rail).unwrap(),
             r0,
             2.0 * (e0 - 0.070),
@@ -483,7 +441,7 @@ mod tests {
                 roll_rad: 0.0,
                 yaw_rad: 0.0,
             };
-            let p = e.wheel(1.0, &pose, &mut gaps).unwrap();
+            let p = wheel(&e, 1.0, &pose, &mut gaps).unwrap();
             assert_eq!(p.len(), 1);
             let patch = p.iter().next().unwrap();
             // A = cos δ'0/(2 r0), B = (1/R' − 1/R)/2 at the centred contact.
@@ -512,7 +470,7 @@ mod tests {
                 yaw_rad: 0.0,
             };
             for (sigma, w) in [(1.0, &rigid.left), (-1.0, &rigid.right)] {
-                let p = e.wheel(sigma, &pose, &mut gaps).unwrap();
+                let p = wheel(&e, sigma, &pose, &mut gaps).unwrap();
                 let main = p
                     .iter()
                     .max_by(|a, b| a.normal_force_n.total_cmp(&b.normal_force_n))
@@ -560,7 +518,7 @@ mod tests {
                     roll_rad: roll,
                     yaw_rad: 0.0,
                 };
-                let p = e.wheel(1.0, &pose, &mut gaps).unwrap();
+                let p = wheel(&e, 1.0, &pose, &mut gaps).unwrap();
                 if p.len() >= 2 {
                     two += 1;
                 }

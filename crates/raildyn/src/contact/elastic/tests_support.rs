@@ -19,3 +19,17 @@ pub fn s1002_on_60e1_1_40() -> ElasticProfileContact {
     let ws = ProfileWheelset::new(s1002_profile().unwrap(), rail, 0.45, 1.360, off);
     ElasticProfileContact::new(ws, steel(), 1.0).unwrap()
 }
+
+/// Wheel `sigma`'s patches at `pose` from the table where it has them (the time domain's
+/// evaluation of one wheel).
+pub fn wheel(
+    e: &ElasticProfileContact,
+    sigma: f64,
+    pose: &WheelsetPose,
+    scratch: &mut ElasticScratch,
+) -> Result<WheelPatches, ContactError> {
+    let mut out = [WheelPatches::NONE; 2];
+    let how = Evaluation::one(sigma, Route::Table);
+    e.evaluate(pose, &how, scratch, &mut out)?;
+    Ok(out[usize::from(sigma < 0.0)])
+}

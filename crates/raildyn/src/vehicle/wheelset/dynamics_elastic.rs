@@ -15,7 +15,9 @@
 //! inertia's share of the mass, are the rigid geometry's (`z_q·q̇`, `Γ_q·q̇`): they differ from
 //! the elastic ones by the change of the contact's deflection along the motion.
 
-use crate::contact::elastic::{ElasticProfileContact, ElasticScratch, WheelPatches, WheelsetPose};
+use crate::contact::elastic::{
+    ElasticProfileContact, ElasticScratch, Evaluation, WheelPatches, WheelsetPose,
+};
 use crate::contact::flange::FLANGE_CONTACT_ANGLE_RAD;
 use crate::contact::{ContactError, WheelsetContact};
 use crate::numerics::dense;
@@ -175,7 +177,11 @@ fn patches(
     widening_m: f64,
     out: &mut [WheelPatches; 2],
 ) -> Result<(), ContactError> {
-    SCRATCH.with(|s| elastic.wheels_on_gauge_into(pose, widening_m, &mut s.borrow_mut(), out))
+    let how = Evaluation {
+        widening_m,
+        ..Default::default()
+    };
+    SCRATCH.with(|s| elastic.evaluate(pose, &how, &mut s.borrow_mut(), out))
 }
 
 /// Where the balance fails with the more loaded wheel's heaviest patch on its flange (a contact
