@@ -95,6 +95,14 @@ fn hertz_degenerate_inputs_are_errors() {
     );
     assert!(msg(hertz(1.0, f64::NAN, 1e4, 2.1e11, 0.28)).starts_with("B = NaN"));
     assert!(msg(hertz(1.0, 1.0, 1e4, 2.1e11, 0.5)).starts_with("poisson_ratio = 0.5"));
+    // Issue 40: a load whose ellipse is as large as the radii (1e300 N: semi-axes of 1e96 m) is
+    // refused by name; it was accepted, and the creep coefficients overflowed to a message about
+    // f33.
+    assert_eq!(
+        msg(hertz(1.1, 3.0, 1e300, 2.1e11, 0.28)),
+        "normal_load_n = 1e300: gives a contact ellipse as large as the bodies' radii of curvature: Hertz's theory needs it small against them"
+    );
+    assert!(hertz(1.1, 3.0, 1e9, 2.1e11, 0.28).is_ok());
 }
 
 /// Rows of kalker_table.csv written out (a/b = 0.5 and b/a = 0.3, 0.1), independently of the

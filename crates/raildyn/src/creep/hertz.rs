@@ -283,6 +283,17 @@ pub fn hertz(
     } else {
         (short, long)
     };
+    // Hertz's half-space holds for a contact small against the bodies' radii: a semi-axis as
+    // long as the radius across it (a·A or b·B of 1: at 83 kN on the paper's wheel a·A is
+    // 0.007, 1 needs about 2e11 N) is no contact this theory describes, and its creep
+    // coefficients would overflow.
+    if !(a * a_per_m < 1.0 && b * b_per_m < 1.0) {
+        return Err(CreepError::Invalid(InvalidInput::new(
+            "normal_load_n",
+            normal_load_n,
+            "gives a contact ellipse as large as the bodies' radii of curvature: Hertz's theory needs it small against them",
+        )));
+    }
     let p0 = 3.0 * normal_load_n / (2.0 * PI * a * b);
     let e_star = youngs_modulus_pa / (2.0 * nu2);
     let approach = p0 * short * el.k / e_star;
