@@ -296,18 +296,28 @@ fn issue_33_the_two_axle_wagon_is_the_textbook_s_two_axle_vehicle() {
     assert!((ours / theirs - 1.0).abs() < 1e-9, "{ours} vs {theirs}");
 }
 
-/// With creep and every damper off, the two-axle wagon on the paper's two arcs (1:40,
+/// With creep and every damper off, each preset (the two-axle wagon, the coach whose bogies
+/// differ, the six-axle locomotive) on the paper's two arcs (1:40,
 /// linearised: its wheelsets' centre heights change with y, their roll coefficients are constant)
 /// conserves its energy: the kinetic (the bodies', the wheelsets' `½(m + Ix·Γ_y²)·ẏ² +
 /// ½(Iz + Ix·Γ_α²)·α̇²`), the springs' `½·qᵀ·K·q` and the loads' `W·g·z(y, α)`, to 1e-7 of the
 /// energy given at the start over 2 s (Lagrange's equations of a conservative system; the
-/// integrator's tolerance 1e-10). Measured 1.3e-9. (On the exact arcs, whose roll coefficients
+/// integrator's tolerance 1e-10). Measured 1.3e-9 (wagon), 2.3e-9 (coach), 6.5e-10
+/// (locomotive). (On the exact arcs, whose roll coefficients
 /// change with y, it drifts by 1.7e-6: the wheelset's equations leave out the velocity terms of
 /// its changing mass, docs/model.md §6.1.1.)
 #[test]
-fn issue_33_the_undamped_wagon_without_creep_keeps_its_energy() {
+fn issue_33_every_undamped_preset_without_creep_keeps_its_energy() {
+    for preset in ["two-axle-wagon", "coach", "six-axle-locomotive"] {
+        undamped_energy_drift(preset);
+    }
+}
+
+/// The energy test above on `preset`.
+fn undamped_energy_drift(preset: &str) {
+    let name = format!("vehicle.preset={preset}");
     let sets = vec![
-        "vehicle.preset=two-axle-wagon",
+        name.as_str(),
         "contact.model=two-arc-linear",
         "track.rail_inclination_rad=1:40",
         "creep.coefficients=given",
@@ -320,10 +330,13 @@ fn issue_33_the_undamped_wagon_without_creep_keeps_its_energy() {
     let mut c = config(&sets);
     let mut d = c.vehicle.described().unwrap();
     for e in &mut d.elements {
-        if let raildyn::vehicle::suspension::ElementSpec::Stage(s) = e {
-            s.lateral_damping_n_s_m = 0.0;
-            s.vertical_damping_n_s_m = 0.0;
-            s.longitudinal_damping_n_s_m = 0.0;
+        match e {
+            raildyn::vehicle::suspension::ElementSpec::Stage(s) => {
+                s.lateral_damping_n_s_m = 0.0;
+                s.vertical_damping_n_s_m = 0.0;
+                s.longitudinal_damping_n_s_m = 0.0;
+            }
+            other => panic!("{preset}: an element this test does not undamp: {other:?}"),
         }
     }
     c.vehicle = raildyn::config::VehicleSection {
@@ -387,15 +400,15 @@ fn issue_33_the_undamped_wagon_without_creep_keeps_its_energy() {
         e
     };
     let e0 = energy(&h.states[0]);
-    assert!(e0 > 1.0, "{e0} J given");
+    assert!(e0 > 1.0, "{preset}: {e0} J given");
     let drift = h
         .states
         .iter()
         .map(|s| (energy(s) - e0).abs())
         .fold(0.0f64, f64::max);
     println!(
-        "energy {e0:.6} J, largest drift {drift:.3e} J over {} samples",
+        "{preset}: energy {e0:.6} J, largest drift {drift:.3e} J over {} samples",
         h.states.len()
     );
-    assert!(drift <= 1e-7 * e0, "drift {drift} J of {e0} J");
+    assert!(drift <= 1e-7 * e0, "{preset}: drift {drift} J of {e0} J");
 }
