@@ -412,3 +412,163 @@ fn undamped_energy_drift(preset: &str) {
     );
     assert!(drift <= 1e-7 * e0, "{preset}: drift {drift} J of {e0} J");
 }
+
+/// The coach whose bogies differ and the six-axle locomotive against the textbook's lateral
+/// model of a railway vehicle, assembled here from the energies (the independent model; the
+/// data are each preset's description): every body `y`, `ψ`, `φ` (its mass, yaw and roll
+/// inertia on the diagonal), every wheelset `y`, `α`; each stage's two springs a side of
+/// stiffness `k` between points at its station `x_s` and height `h_s` of its two ends, whose
+/// lateral displacement is `y + (x_s − x)·ψ + (h − h_s)·φ` on a body (its centre of gravity at
+/// `x`, `h`; φ positive turning its underside toward +y, raildyn's and the wagon test's sign) and `y` on a wheelset: potential `k_y·Δu² + k_x·b²·Δψ² + k_z·b²·Δφ²`, dissipation
+/// likewise; each wheelset's linear creep on the textbook cone (γe = 0.2, f11 = f22 = 10 MN, its
+/// own rolling radius r0, no gravitational stiffness, spin or gyroscopic terms):
+/// `2f22·(ẏ/V − α)`, `2f11·e0·(e0·α̇/V + γe·y/r0)`. Every matrix entry equal to 1e-9 of the
+/// largest, and so the critical speed.
+/// A DOF and a coordinate's derivative by it.
+type Grad = (usize, f64);
+
+#[test]
+fn issue_33_the_coach_and_the_locomotive_are_the_textbook_s_vehicles() {
+    use raildyn::vehicle::suspension::ElementSpec;
+    for preset in ["coach", "six-axle-locomotive"] {
+        let name = format!("vehicle.preset={preset}");
+        let sets = [
+            name.as_str(),
+            "contact.model=conical",
+            "contact.equivalent_conicity=0.2",
+            "creep.coefficients=given",
+            "creep.f11_n=1e7",
+            "creep.f22_n=1e7",
+            "creep.f23_n_m=0",
+            "creep.f33_n_m2=0",
+            "effects.gravitational_stiffness=false",
+            "effects.spin_creep=false",
+            "effects.gyroscopic=false",
+        ];
+        let c = config(&sets);
+        let d = c.vehicle.described().unwrap();
+        let model = Model::new(c).unwrap();
+        let s = model.stability_system(StabilityModel::Vehicle).unwrap();
+        // The DOFs: the bodies (y, ψ, φ) in the description's order, then the wheelsets (y, α).
+        assert!(
+            d.bodies.iter().all(|b| b.roll),
+            "{preset}: every body rolls"
+        );
+        let nb = d.bodies.len();
+        let n = 3 * nb + 2 * d.wheelsets.len();
+        assert_eq!(s.dofs.len(), n, "{preset}: {:?}", s.dofs);
+        let (f, e0, gamma) = (1e7, 0.75, 0.2);
+        let mut mass = vec![0.0; n * n];
+        let mut stiff = vec![0.0; n * n];
+        let mut damp = vec![0.0; n * n];
+        let mut creep_damp = vec![0.0; n * n];
+        let add = |mat: &mut Vec<f64>, grad: &[(usize, f64)], k: f64| {
+            for &(i, gi) in grad {
+                for &(j, gj) in grad {
+                    mat[i * n + j] += 2.0 * k * gi * gj;
+                }
+            }
+        };
+        for (i, b) in d.bodies.iter().enumerate() {
+            for (k, v) in [b.mass_kg, b.yaw_inertia_kg_m2, b.roll_inertia_kg_m2]
+                .into_iter()
+                .enumerate()
+            {
+                mass[(3 * i + k) * (n + 1)] = v;
+            }
+        }
+        for (w, ws) in d.wheelsets.iter().enumerate() {
+            let (iy, ia) = (3 * nb + 2 * w, 3 * nb + 2 * w + 1);
+            mass[iy * (n + 1)] = ws.mass_kg;
+            mass[ia * (n + 1)] = ws.yaw_inertia_kg_m2;
+            let r0 = ws.rolling_radius_m;
+            creep_damp[iy * (n + 1)] += 2.0 * f;
+            creep_damp[ia * (n + 1)] += 2.0 * f * e0 * e0;
+            stiff[iy * n + ia] += -2.0 * f;
+            stiff[ia * n + iy] += 2.0 * f * e0 * gamma / r0;
+        }
+        // An end of a stage: its (lateral, yaw, roll) DOFs' gradients of the point at (x_s, h_s),
+        // `None` for a wheelset's roll.
+        let end = |name: &str, xs: f64, hs: f64| -> (Grad, Grad, Vec<Grad>) {
+            if let Some(i) = d.bodies.iter().position(|b| b.name == name) {
+                let b = &d.bodies[i];
+                let lateral = vec![
+                    (3 * i, 1.0),
+                    (3 * i + 1, xs - b.position_m),
+                    (3 * i + 2, b.centre_of_gravity_height_m - hs),
+                ];
+                ((3 * i + 1, 1.0), (3 * i + 2, 1.0), lateral)
+            } else {
+                let w = d.wheelsets.iter().position(|w| w.name == name).unwrap();
+                let ws = &d.wheelsets[w];
+                let (iy, ia) = (3 * nb + 2 * w, 3 * nb + 2 * w + 1);
+                // No roll DOF: its term has no weight.
+                (
+                    (ia, 1.0),
+                    (iy, 0.0),
+                    vec![(iy, 1.0), (ia, xs - ws.position_m)],
+                )
+            }
+        };
+        for e in &d.elements {
+            let ElementSpec::Stage(st) = e else {
+                panic!("{preset}: an element this test does not write out: {e:?}");
+            };
+            let (xs, hs, b) = (st.position_m, st.height_m, st.half_lateral_spacing_m);
+            let (yaw_a, roll_a, lat_a) = end(&st.between[0], xs, hs);
+            let (yaw_b, roll_b, lat_b) = end(&st.between[1], xs, hs);
+            let lateral: Vec<(usize, f64)> = lat_b
+                .iter()
+                .copied()
+                .chain(lat_a.iter().map(|&(i, g)| (i, -g)))
+                .collect();
+            let yaw = [(yaw_b.0, b * yaw_b.1), (yaw_a.0, -b * yaw_a.1)];
+            let roll = [(roll_b.0, b * roll_b.1), (roll_a.0, -b * roll_a.1)];
+            add(&mut stiff, &lateral, st.lateral_stiffness_n_m);
+            add(&mut damp, &lateral, st.lateral_damping_n_s_m);
+            add(&mut stiff, &yaw, st.longitudinal_stiffness_n_m);
+            add(&mut damp, &yaw, st.longitudinal_damping_n_s_m);
+            add(&mut stiff, &roll, st.vertical_stiffness_n_m);
+            add(&mut damp, &roll, st.vertical_damping_n_s_m);
+        }
+        let largest = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for (what, ours, theirs) in [
+            ("M", &s.mass, &mass),
+            ("K", &s.stiffness, &stiff),
+            ("C_d", &s.damping, &damp),
+            ("C_c", &s.creep_damping, &creep_damp),
+        ] {
+            let scale = largest(theirs);
+            for (k, (o, t)) in ours.iter().zip(theirs.iter()).enumerate() {
+                assert!(
+                    (o - t).abs() <= 1e-9 * scale,
+                    "{preset} {what}[{}][{}] ({} / {}): {o} vs {t}",
+                    k / n,
+                    k % n,
+                    s.dofs[k / n],
+                    s.dofs[k % n]
+                );
+            }
+        }
+        let textbook = raildyn::vehicle::linear::LinearSystem {
+            dofs: s.dofs.clone(),
+            mass,
+            stiffness: stiff,
+            damping: damp,
+            creep_damping: creep_damp,
+            gyroscopic: vec![0.0; n * n],
+        };
+        let vc = |sys: &raildyn::vehicle::linear::LinearSystem| {
+            sys.critical_speed(1.0, 300.0, 80)
+                .unwrap()
+                .critical_speed_m_s
+                .unwrap()
+        };
+        let (ours, theirs) = (vc(&s), vc(&textbook));
+        println!("{preset}: Vc {ours:.4} m/s, the textbook's {theirs:.4} m/s");
+        assert!(
+            (ours / theirs - 1.0).abs() < 1e-9,
+            "{preset}: {ours} vs {theirs}"
+        );
+    }
+}
