@@ -1,7 +1,8 @@
 //! raildyn: lateral dynamics of railway vehicles on rails of any inclination.
 //!
 //! Layers, from the bottom (`docs/ARCHITECTURE.md` is the map): [`numerics`], [`profile`],
-//! [`contact`] geometry, [`creep`], [`vehicle`] (wheelset forces, bogie, linear systems), then
+//! [`contact`] geometry, [`creep`], the [`track`], the [`vehicle`] (its description, force
+//! elements, each wheelset's forces and equations, linear systems), then
 //! [`config`] (the schema, loading, typed parameters), [`model`] (a validated config assembled
 //! into the typed models), the [`analysis`] on those models and the [`study`] on top. The library
 //! never prints; it reads a file only where a config names a profile by its path.

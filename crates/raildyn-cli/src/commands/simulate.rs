@@ -1,4 +1,4 @@
-//! `raildyn simulate`: the nonlinear equations integrated in time (issue 13): the free or
+//! `raildyn simulate`: the nonlinear equations integrated in time: the free or
 //! restrained wheelset, the bogie and the 17-DOF vehicle with nonlinear wheelsets and linear
 //! suspensions (with the configured bump stops and yaw dampers), on straight track or through a
 //! curve entry, with a lateral alignment irregularity from a file.

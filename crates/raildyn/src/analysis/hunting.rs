@@ -1,4 +1,4 @@
-//! The nonlinear critical speed (issue 13): where hunting lives in the nonlinear equations of
+//! The nonlinear critical speed: where hunting lives in the nonlinear equations of
 //! [`super::simulation`], by the three methods Polach's studies of bogie stability assessment
 //! compare — the limit-cycle amplitude against speed from constant-speed runs (a bifurcation
 //! diagram), the initial-disturbance method (the speed above which a given disturbance no longer

@@ -81,9 +81,10 @@ pub struct Contact {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rolling_radius_right_m: Option<f64>,
     /// Half-range of the profile contact table, m (the wheelset's shift must stay inside).
-    /// Default 0.010, the range issue 3 asks for (past the S1002 flange contact at ≈6.3 mm).
+    /// Default 0.010: past the S1002 flange contact at ≈6.3 mm.
     pub profile_table_y_max_m: f64,
-    /// Step of the profile contact table, m. Default 0.00005, the step issue 3 asks for.
+    /// Step of the profile contact table, m. Default 0.00005: the table's error under that of
+    /// the profiles' own splines (docs/model.md §11).
     pub profile_table_step_m: f64,
     /// Amplitude A of the harmonic (quasi-)linearisation of the contact geometry for the linear
     /// stability models, m: each slope (γe, Γ, k_δ, z_yy) becomes the gain of its function's

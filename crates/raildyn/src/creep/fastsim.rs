@@ -101,7 +101,7 @@ impl PartialEq for Fastsim {
 /// Most strips marched together: their recurrences are independent, so interleaving up to 32 of
 /// them (eight AVX2 vectors) hides the latency of each cell's square root and division; the
 /// strips are split into groups of near-equal size so that no short group runs alone
-/// (issue 14: 34 µs → under 4 µs at 48 × 44).
+/// (docs/PERFORMANCE.md, "Contact mechanics").
 const LANES: usize = 32;
 
 impl Default for Fastsim {

@@ -1,11 +1,11 @@
-//! FASTSIM's scalar march as it was before the strips were marched in vectors (issue 14
-//! item 4), kept as the reference the vectorised march must reproduce, and the property test.
+//! FASTSIM's scalar march, one strip after another, kept as the reference the vectorised march
+//! must reproduce, and the property test.
 use super::*;
 use crate::creep::{CreepCoefficients, kalker_coefficients};
 use proptest::prelude::*;
 
-/// The scalar march as it was before the strips were marched in vectors (issue 14 item 4),
-/// kept as the reference the vectorised one must reproduce.
+/// The scalar march, one strip after another, kept as the reference the vectorised one must
+/// reproduce.
 fn reference(law: &Fastsim, i: &CreepInput) -> CreepForces {
     let (a, b, n) = (i.a_m, i.b_m, i.normal_load_n);
     let c = &i.coefficients;

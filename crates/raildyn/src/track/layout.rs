@@ -1,5 +1,5 @@
 //! The designed track along the distance `s`: tangents, clothoid transitions and circular curves
-//! with their cant, as the time domain runs through them (issue 13).
+//! with their cant, as the time domain runs through them.
 //!
 //! A layout is a chain of sections; within each the curvature `κ` (1/m, positive to the left)
 //! and the cant `h` (m, signed: positive raises the right rail, so that a left-hand curve's cant

@@ -50,10 +50,10 @@ const CHORD_RATIO: f64 = 0.1;
 /// The same for a direct search seeded with the table's Jacobian and corrected by Broyden's
 /// updates: a rebuilt Jacobian costs twelve direct wheel evaluations, three residuals' worth,
 /// while the corrected one keeps contracting. On the 1 000-radius sweep on profiles (100–5 095
-/// m, 1:40, warm-started from the neighbour) 0.1 / 0.2 / 0.3 / 0.5 took 3.73 / 3.44 / 3.39 /
-/// 3.37 G instructions (raildyn's choice, 2026-12-17: 0.3, a step must still cut the residual
-/// threefold). Cold solves on the table are seeded too, but their steps cut the residual more
-/// than tenfold: at 2 000 / 300 / 250 / 150 m they counted the same within 0.1 % for 0.1–0.5.
+/// m, 1:40, warm-started from the neighbour) 0.3 was as cheap as 0.5 and clearly cheaper than
+/// 0.1 (raildyn's choice: a step must still cut the residual threefold; the counts in
+/// docs/PERFORMANCE.md). Cold solves on the table are seeded too, but their steps cut the
+/// residual more than tenfold, and cost the same for any ratio of 0.1–0.5.
 const SEEDED_CHORD_RATIO: f64 = 0.3;
 
 /// Newton's options for the equilibrium: [`TOLERANCE`], 100 iterations, steps halved down to

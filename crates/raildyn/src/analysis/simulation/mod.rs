@@ -1,4 +1,4 @@
-//! Nonlinear time-domain simulation of a wheelset on straight track (issue 13, first floor):
+//! Nonlinear time-domain simulation of a wheelset on straight track:
 //! the equations of `vehicle::wheelset::dynamics` integrated by `numerics::ode` (Dormand–Prince 5(4)),
 //! from an initial lateral offset at constant speed, the free wheelset or the one restrained by
 //! `[restraint]` springs to a frame moving at V.

@@ -28,7 +28,7 @@ pub struct WheelsetSummary {
 /// default absolute tolerance of 1e-9 (`numerics::ode::OdeOptions`). Below it a sample's
 /// digits are the integrator's error, not the motion's: the 17-DOF vehicle from 1 mm at 50 m/s
 /// keeps 1e-10 m in its second half, whose envelope read −0.342 1/s at 0.487 Hz at one
-/// tolerance and −0.646 1/s at 0.867 Hz at another (raildyn's own runs, 2026-12-17).
+/// tolerance and −0.646 1/s at 0.867 Hz at another (raildyn's own runs).
 pub const RESOLUTION_M: f64 = 1e-7;
 
 /// The summary of a lateral displacement `y` sampled at `t`.

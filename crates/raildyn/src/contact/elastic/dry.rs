@@ -16,9 +16,8 @@ use crate::profile::Profile;
 const BLOCK: usize = 16;
 
 /// Points per sub-block: a block that may be wet is tested again in parts of this many points.
-/// 2, 4 and 8 tried on cold curving solves on S1002/60E1 at 1:40 (250 m / 2 000 m): 2.15 /
-/// 1.55, 2.14 / 1.51 and 2.24 / 1.56 M instructions (2026-12-18; 2.30 / 1.67 M with blocks
-/// alone).
+/// 4 of 2, 4 and 8 the cheapest on cold curving solves (docs/PERFORMANCE.md, "Elastic
+/// multi-point contact").
 const SUB: usize = 4;
 
 /// Width of the rail's bins for the dry test (the highest rail in each), m.

@@ -22,14 +22,14 @@ use crate::profile::Profile;
 /// steps pass the test on S1002/60E1's tread (up to 1 mm) and kept curving as accurate, but the
 /// elastic linearisation of the wide, nearly conformal centred patch moved with them: the
 /// bogie's elastic Vc by up to 0.1 m/s, the 17-DOF vehicle's eigenvalue at 62 m/s 5–11 % away
-/// from its time domain's decay (docs/model.md §12.2; raildyn's choice, 2026-12-17).
+/// from its time domain's decay (docs/model.md §12.2; raildyn's choice).
 pub const MAX_STEPS: usize = 2;
 
 /// The largest error of the gap's cubic Hermite interpolant between two strip points that a
 /// longer step may bring, m: 10 nm. At the steps of the rail's curvature the uniform 0.2 mm
 /// grid's cubic (no split there) was off by about `Δκ·h²/32`: 12 nm where 60E1's R300 meets its
 /// R80 and 80 nm where the R80 meets the R13 of the gauge corner; the penetrations under load are
-/// 50–100 µm (raildyn's choice, 2026-12-17).
+/// 50–100 µm (raildyn's choice).
 pub const GRID_TOLERANCE_M: f64 = 1e-8;
 
 /// How far the wheel may shift laterally on its rail while a stretch of it can touch, m: the

@@ -55,8 +55,8 @@ impl Segment {
             Columns::Splines(c) => {
                 let y = y.clamp(self.lo, self.hi);
                 match c.first().and_then(|s| s.interval(y)) {
-                    // A loop, not `array::from_fn`, whose closure the compiler stopped
-                    // inlining on 2026-12-18 (+1 M instructions on the free wheelset's 20 s).
+                    // A loop, not `array::from_fn`, whose closure the compiler does not
+                    // always inline here (docs/PERFORMANCE.md).
                     Some(i) => {
                         let mut v = [0.0; COLUMNS];
                         for (x, s) in v.iter_mut().zip(c) {
@@ -72,8 +72,7 @@ impl Segment {
     }
 
     /// Columns 0 and 1 (roll, height) of [`Segment::values`], the same numbers. Its own
-    /// function: as [`Segment::some`] with `[0, 1]` the free wheelset's 20 s by BDF took 0.5 %
-    /// more instructions (177.8 M against 176.9 M, 2026-12-17).
+    /// function: [`Segment::some`] with `[0, 1]` costs the time domain more (docs/PERFORMANCE.md).
     fn roll_and_height(&self, y: f64) -> (f64, f64) {
         match &self.columns {
             Columns::Splines(c) => {

@@ -1,4 +1,4 @@
-//! The report's curve-entry run (issue 13): the paper's bogie from straight track through a
+//! The report's curve-entry run: the paper's bogie from straight track through a
 //! clothoid into a 300 m curve by its nonlinear equations of motion, its wheelsets' y, the
 //! leading outer wheel's Y/Q and the axles' ΣY against time, with steady curving's equilibrium
 //! of the same curve drawn as the target (docs/model.md §13.3).

@@ -1,4 +1,4 @@
-//! The report's section on nonlinear hunting (issue 13): the paper's bogie on the configured
+//! The report's section on nonlinear hunting: the paper's bogie on the configured
 //! geometry, its limit-cycle amplitude against speed from constant-speed runs (a bifurcation
 //! diagram, the linear critical speed marked) and a hunting time history above it.
 

@@ -1,5 +1,5 @@
 //! A wheelset in motion on straight track: the generalised forces of its equations of motion
-//! without their linearisation (the first floor of the time domain, issue 13).
+//! without their linearisation.
 //!
 //! Coordinates `q = (y, α)`, roll `ψ(y, α)` and centre height `z(y, α)` tied to them by the
 //! contact geometry (docs/model.md §6.1, here at any `(y, α)`, not only at the centre). With
