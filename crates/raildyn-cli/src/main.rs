@@ -33,7 +33,9 @@ struct Cli {
     #[arg(long, global = true, value_name = "FILE")]
     config: Vec<PathBuf>,
     /// Override one key, e.g. `--set track.rail_inclination_rad=1:20` or
-    /// `--set contact.equivalent_conicity=0.15`. Repeatable; before or after the subcommand;
+    /// `--set contact.equivalent_conicity=0.15`; a key of a described vehicle's body, wheelset
+    /// or element by its name, `--set vehicle.primary1.lateral_stiffness_n_m=1e6` (a preset is
+    /// written out as its description first). Repeatable; before or after the subcommand;
     /// applied in the order written together with --config.
     #[arg(long = "set", global = true, value_name = "KEY=VALUE")]
     sets: Vec<String>,

@@ -44,7 +44,8 @@ enum Merge {
 #[derive(Debug, clap::Args)]
 struct RunArgs {
     /// A swept key: `key=start:stop:step` (stop included) or `key=v1,v2,…`; repeat for a full
-    /// grid (the last one varies fastest). Values in the key's unit (`_m`, `_rad`, …).
+    /// grid (the last one varies fastest). Values in the key's unit (`_m`, `_rad`, …). A key of
+    /// a described vehicle's body, wheelset or element is `vehicle.<name>.<key>`.
     #[arg(long = "param", value_name = "KEY=RANGE", allow_hyphen_values = true)]
     params: Vec<String>,
     /// The analysis of each case.

@@ -276,3 +276,101 @@ fn issue_33_sweeps_take_the_vehicle_whole_and_the_report_refuses_it() {
     ]);
     assert!(err.contains("the report is the paper's study"), "{err}");
 }
+
+/// Issue 33: a key of any element is set and swept as `vehicle.<name>.<key>`: the coach with
+/// its front primary's lateral stiffness at 1 MN/m by `--set` gives the same outputs to the
+/// byte as its description written out and edited by hand (`--vehicle FILE`); a sweep's rows
+/// are the single runs'; a name or key the vehicle does not have, a value of the wrong type and
+/// the paper's vehicle (set by its sections) are refused naming the fault.
+#[test]
+fn issue_33_an_element_s_key_is_set_and_swept_by_its_name() {
+    let d = temp_dir("item-keys");
+    let o = raildyn(&["--set", "vehicle.preset=coach", "config", "vehicle"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let at = text.find("name = \"primary1\"").unwrap();
+    let key = "lateral_stiffness_n_m = 5000000.0";
+    let k = at + text[at..].find(key).unwrap();
+    let edited = format!(
+        "{}lateral_stiffness_n_m = 1000000.0{}",
+        &text[..k],
+        &text[k + key.len()..]
+    );
+    let f = d.join("coach-soft.toml");
+    std::fs::write(&f, edited).unwrap();
+    let set = "vehicle.primary1.lateral_stiffness_n_m=1e6";
+    for run in [
+        &["stability", "--format", "json"][..],
+        &["curve", "--format", "json"][..],
+        &["simulate", "--duration-s", "1", "--format", "csv"][..],
+    ] {
+        let mut by_set = vec!["--set", "vehicle.preset=coach", "--set", set];
+        by_set.extend_from_slice(run);
+        let mut by_file = vec!["--vehicle", f.to_str().unwrap()];
+        by_file.extend_from_slice(run);
+        let (a, b) = (raildyn(&by_set), raildyn(&by_file));
+        assert!(a.status.success(), "{run:?}: {}", stderr(&a));
+        assert_eq!(stdout(&a), stdout(&b), "{run:?}");
+    }
+    let sweep = raildyn(&[
+        "--set",
+        "vehicle.preset=coach",
+        "sweep",
+        "--analysis",
+        "stability",
+        "--param",
+        "vehicle.primary1.lateral_stiffness_n_m=1e6,5e6",
+        "--output",
+        "critical_speed_m_s",
+    ]);
+    assert!(sweep.status.success(), "{}", stderr(&sweep));
+    let rows: Vec<String> = stdout(&sweep).lines().skip(1).map(String::from).collect();
+    for (row, k) in rows.iter().zip(["1e6", "5e6"]) {
+        let one = raildyn(&[
+            "--set",
+            "vehicle.preset=coach",
+            "--set",
+            &format!("vehicle.primary1.lateral_stiffness_n_m={k}"),
+            "stability",
+            "--format",
+            "json",
+        ]);
+        let json: serde_json::Value = serde_json::from_str(&stdout(&one)).unwrap();
+        let vc = json["critical_speed_m_s"].as_f64().unwrap();
+        let swept: f64 = row.split(',').nth(2).unwrap().parse().unwrap();
+        assert_eq!(swept, vc, "{row}");
+    }
+    for (arg, says) in [
+        (
+            "vehicle.primary9.lateral_stiffness_n_m=1e6",
+            "no body, wheelset or element \"primary9\"",
+        ),
+        (
+            "vehicle.primary1.lateral_stiffnes_n_m=1e6",
+            "unknown field `lateral_stiffnes_n_m`",
+        ),
+        (
+            "vehicle.primary1.lateral_stiffness_n_m=abc",
+            "invalid type: string \"abc\"",
+        ),
+        (
+            "vehicle.primary1.lateral_stiffness_n_m=-5",
+            "(primary1).lateral_stiffness_n_m = -5",
+        ),
+    ] {
+        let o = raildyn(&["--set", "vehicle.preset=coach", "--set", arg, "stability"]);
+        assert_eq!(o.status.code(), Some(2), "{arg}");
+        assert!(stderr(&o).contains(says), "{arg}: {}", stderr(&o));
+    }
+    let o = raildyn(&[
+        "--set",
+        "vehicle.primary1.lateral_stiffness_n_m=1e6",
+        "stability",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("the paper's vehicle is set by its sections"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -8,8 +8,9 @@
 //! other. The overrides are typed one by one ([`Assignment`]); the whole is validated once.
 
 use super::Config;
+use super::assignment::{Assignment, Unit};
 use super::error::{ConfigError, Location};
-use super::param::{Assignment, Param, Unit};
+use super::param::Param;
 use std::collections::HashMap;
 use toml::{Table, Value};
 
@@ -86,7 +87,7 @@ pub fn load_layers(base: &Config, layers: &[Layer]) -> Result<Config, ConfigErro
                     e.set_location(Location::Override(arg.to_string()));
                     e
                 })?;
-                let si = a.param.key().to_string();
+                let si = a.target.key().to_string();
                 if a.unit == Unit::Millimetre {
                     origins.renames.insert(si.clone(), a.key.clone());
                 } else {

@@ -8,6 +8,7 @@
 //! overrides over the defaults, converts `_mm` keys and `"1:N"` inclinations, and validates;
 //! [`Config::with`] changes one typed [`Param`] and validates exactly as loading does.
 
+mod assignment;
 mod contact;
 mod creep;
 mod error;
@@ -19,6 +20,7 @@ mod validate;
 mod vehicle;
 
 pub use crate::vehicle::Effects;
+pub use assignment::{Assignment, Target, Unit};
 pub use contact::{
     Contact, ContactModel, Linearisation, NormalContact, PROFILE_LINEARISATION_AMPLITUDE_M, Track,
 };
@@ -26,7 +28,7 @@ pub use creep::{CoefficientsFrom, Creep, CreepLawName};
 pub use error::{ConfigError, Location};
 pub use inclination::Inclination;
 pub use load::{Layer, load, load_layers, load_over};
-pub use param::{Assignment, Param, ParamValue, Unit};
+pub use param::{Param, ParamValue};
 pub use vehicle::{
     Bogie, CarBody, Operation, Primary, Restraint, Secondary, VehicleSection, Wheelset,
 };

@@ -1,5 +1,6 @@
 //! Tests of `config::param`.
 use super::*;
+use crate::config::assignment::{Assignment, Target, Unit, plain_number};
 
 #[test]
 fn every_key_round_trips_and_names_its_field() {
@@ -61,7 +62,10 @@ fn plain_numbers_are_read_as_toml_reads_them() {
 #[test]
 fn text_is_typed_in_one_place() {
     let a = Assignment::parse("track.gauge_mm=1435").unwrap();
-    assert_eq!((a.param, a.unit), (Param::TrackGaugeM, Unit::Millimetre));
+    assert_eq!(
+        (a.target, a.unit),
+        (Target::Param(Param::TrackGaugeM), Unit::Millimetre)
+    );
     assert_eq!(a.value, Value::Float(1.435));
     let e = Assignment::parse("track.curve_radius_m=abc").unwrap_err();
     assert_eq!(

@@ -291,6 +291,55 @@ impl VehicleSection {
             .and_then(crate::vehicle::topology::presets::preset)
     }
 
+    /// Sets `field` of the body, wheelset or element `name` of the vehicle it describes to
+    /// `value` (a preset written out as its description first, which the section then holds):
+    /// the item read back through its own keys and types, so that a key it does not have or a
+    /// value of the wrong type is refused as in a file. `Err` with the reason.
+    pub fn set_item(&mut self, name: &str, field: &str, value: toml::Value) -> Result<(), String> {
+        let Some(mut d) = self.described() else {
+            return Err(
+                "the paper's vehicle is set by its sections ([wheelset], [bogie], [car_body], [primary], [secondary]); vehicle.<name>.<key> changes a preset's or a description's body, wheelset or element".into(),
+            );
+        };
+        fn set<T: Serialize + serde::de::DeserializeOwned>(
+            item: &mut T,
+            field: &str,
+            value: toml::Value,
+        ) -> Result<(), String> {
+            let mut table = toml::Table::try_from(&*item).map_err(|e| e.to_string())?;
+            table.insert(field.to_string(), value);
+            *item = serde_path_to_error::deserialize(toml::Value::Table(table))
+                .map_err(|e| e.inner().message().to_string())?;
+            Ok(())
+        }
+        let done = if let Some(b) = d.bodies.iter_mut().find(|b| b.name == name) {
+            set(b, field, value)
+        } else if let Some(w) = d.wheelsets.iter_mut().find(|w| w.name == name) {
+            set(w, field, value)
+        } else if let Some(e) = d.elements.iter_mut().find(|e| e.name() == name) {
+            set(e, field, value)
+        } else {
+            let names: Vec<&str> = d
+                .bodies
+                .iter()
+                .map(|b| b.name.as_str())
+                .chain(d.wheelsets.iter().map(|w| w.name.as_str()))
+                .chain(d.elements.iter().map(|e| e.name()))
+                .collect();
+            return Err(format!(
+                "the vehicle has no body, wheelset or element {name:?} (it has {})",
+                names.join(", ")
+            ));
+        };
+        done?;
+        self.preset = None;
+        self.body = d.bodies;
+        self.wheelset = d.wheelsets;
+        self.element = d.elements;
+        self.ground = Some(d.ground);
+        Ok(())
+    }
+
     /// The section's description (empty for a preset or the paper's).
     pub fn description(&self) -> crate::vehicle::topology::Description {
         crate::vehicle::topology::Description {

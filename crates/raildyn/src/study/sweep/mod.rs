@@ -193,10 +193,10 @@ impl Sweep {
             .collect::<Result<Vec<_>, _>>()?;
         // A key swept twice would label every row with one of its two values only.
         for (i, p) in grid.parameters.iter().enumerate() {
-            let key = p.assignment(0).param;
+            let key = p.assignment(0).target.clone();
             if let Some(q) = grid.parameters[..i]
                 .iter()
-                .find(|q| q.assignment(0).param == key)
+                .find(|q| q.assignment(0).target == key)
             {
                 return Err(format!(
                     "--param {}: the key is swept twice (also as --param {}=…); give its values once",
@@ -384,7 +384,7 @@ impl Sweep {
                 .iter()
                 .zip(idx)
                 .rev()
-                .find(|(p, i)| p.assignment(**i).param.key() == key)
+                .find(|(p, i)| p.assignment(**i).target.key() == key)
         });
         if let Some((p, &i)) = at {
             let a = p.assignment(i);
