@@ -378,3 +378,20 @@ def test_speeds_are_checked_by_the_key_s_range():
     for call in calls:
         with pytest.raises(raildyn.InputError, match=r"operation\.speed_m_s"):
             call()
+
+
+def test_an_element_s_key_is_set_by_its_name_as_by_the_cli(cli):
+    """Issue 33: a described vehicle's element key by its name, vehicle.<name>.<key>, from
+    Python as by --set; the paper's vehicle (set by its sections) refuses it."""
+    c = raildyn.Config().with_("vehicle.preset", "coach").with_(
+        "vehicle.primary1.lateral_stiffness_n_m", 1e6
+    )
+    got = raildyn.stability(c)
+    want = cli.json(
+        "--set", "vehicle.preset=coach", "--set", "vehicle.primary1.lateral_stiffness_n_m=1e6",
+        "stability",
+    )
+    assert [[z.real, z.imag] for z in got.pop("eigenvalues")] == want.pop("eigenvalues")
+    close(got, want)
+    with pytest.raises(raildyn.InputError, match="set by its sections"):
+        raildyn.Config().with_("vehicle.primary1.lateral_stiffness_n_m", 1e6)
