@@ -301,7 +301,7 @@ fn unknown_keys_types_and_syntax() {
     assert!(e.to_string().starts_with("TOML syntax: "), "{e}");
     assert_eq!(
         set_err(&["wheelset=3"]),
-        "--set wheelset=3: the key must be section.key, e.g. track.curve_radius_m"
+        "--set wheelset=3: the key must be section.key (track.curve_radius_m) or vehicle.<name>.<key> for a described vehicle's body, wheelset or element (vehicle.primary1.lateral_stiffness_n_m)"
     );
     assert_eq!(
         set_err(&["wheelset.mass_kg"]),

@@ -124,7 +124,7 @@ pub fn parse_parameter(spec: &str) -> Result<Parameter, ParameterError> {
     }
     if key.split('.').count() != 2 || key.split('.').any(str::is_empty) {
         return Err(bad(
-            "the key must be section.key, e.g. track.curve_radius_m",
+            "the key must be section.key (track.curve_radius_m) or vehicle.<name>.<key> (vehicle.primary1.lateral_stiffness_n_m)",
         ));
     }
     let (param, unit) = Assignment::resolve(key).map_err(|e| bad(&e.to_string()))?;
@@ -325,7 +325,7 @@ mod tests {
         assert!(parse_parameter("track.curve_radius_m=1:2:0").is_err());
         assert_eq!(
             parse_parameter("radius=1,2").unwrap_err().to_string(),
-            "--param radius=1,2: the key must be section.key, e.g. track.curve_radius_m"
+            "--param radius=1,2: the key must be section.key (track.curve_radius_m) or vehicle.<name>.<key> (vehicle.primary1.lateral_stiffness_n_m)"
         );
         // Values are typed when the grid is parsed.
         assert_eq!(
