@@ -228,7 +228,7 @@ fn series<'py>(py: Python<'py>, history: &SystemHistory) -> PyResult<Bound<'py, 
         let col: Vec<f64> = history
             .wheel_forces
             .iter()
-            .map(|w| w.get(n).map_or(f64::NAN, |r| r.values()[f]))
+            .map(|w| w.get(n).map_or(f64::NAN, |r| r.field(f)))
             .collect();
         series.set_item(name, col.into_pyarray(py))?;
     }

@@ -257,6 +257,18 @@ fn issue_33_the_two_axle_wagon_is_the_textbook_s_two_axle_vehicle() {
         stiff[w * n + w + 1] += -2.0 * f;
         stiff[(w + 1) * n + w] += 2.0 * f * e0 * gamma / r0;
     }
+    assert!(s.gyroscopic.iter().all(|g| *g == 0.0));
+    the_textbook_s("two-axle-wagon", &s, [mass, stiff, damp, creep_damp]);
+}
+
+/// `s` against the textbook's matrices `[M, K, C_d, C_c]` (no gyroscopic terms): every entry
+/// to 1e-9 of the matrix's largest, and the critical speeds to 1e-9; the two critical speeds.
+fn the_textbook_s(
+    label: &str,
+    s: &raildyn::vehicle::linear::LinearSystem,
+    [mass, stiff, damp, creep_damp]: [Vec<f64>; 4],
+) -> (f64, f64) {
+    let n = s.dofs.len();
     let largest = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     for (name, ours, theirs) in [
         ("M", &s.mass, &mass),
@@ -268,13 +280,14 @@ fn issue_33_the_two_axle_wagon_is_the_textbook_s_two_axle_vehicle() {
         for (k, (o, t)) in ours.iter().zip(theirs.iter()).enumerate() {
             assert!(
                 (o - t).abs() <= 1e-9 * scale,
-                "{name}[{}][{}]: {o} vs {t}",
+                "{label} {name}[{}][{}] ({} / {}): {o} vs {t}",
                 k / n,
-                k % n
+                k % n,
+                s.dofs[k / n],
+                s.dofs[k % n]
             );
         }
     }
-    assert!(s.gyroscopic.iter().all(|g| *g == 0.0));
     let textbook = raildyn::vehicle::linear::LinearSystem {
         dofs: s.dofs.clone(),
         mass,
@@ -283,17 +296,18 @@ fn issue_33_the_two_axle_wagon_is_the_textbook_s_two_axle_vehicle() {
         creep_damping: creep_damp,
         gyroscopic: vec![0.0; n * n],
     };
-    let ours = s
-        .critical_speed(1.0, 300.0, 80)
-        .unwrap()
-        .critical_speed_m_s
-        .unwrap();
-    let theirs = textbook
-        .critical_speed(1.0, 300.0, 80)
-        .unwrap()
-        .critical_speed_m_s
-        .unwrap();
-    assert!((ours / theirs - 1.0).abs() < 1e-9, "{ours} vs {theirs}");
+    let vc = |sys: &raildyn::vehicle::linear::LinearSystem| {
+        sys.critical_speed(1.0, 300.0, 80)
+            .unwrap()
+            .critical_speed_m_s
+            .unwrap()
+    };
+    let (ours, theirs) = (vc(s), vc(&textbook));
+    assert!(
+        (ours / theirs - 1.0).abs() < 1e-9,
+        "{label}: {ours} vs {theirs}"
+    );
+    (ours, theirs)
 }
 
 /// With creep and every damper off, each preset (the two-axle wagon, the coach whose bogies
@@ -531,44 +545,7 @@ fn issue_33_the_coach_and_the_locomotive_are_the_textbook_s_vehicles() {
             add(&mut stiff, &roll, st.vertical_stiffness_n_m);
             add(&mut damp, &roll, st.vertical_damping_n_s_m);
         }
-        let largest = |v: &[f64]| v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        for (what, ours, theirs) in [
-            ("M", &s.mass, &mass),
-            ("K", &s.stiffness, &stiff),
-            ("C_d", &s.damping, &damp),
-            ("C_c", &s.creep_damping, &creep_damp),
-        ] {
-            let scale = largest(theirs);
-            for (k, (o, t)) in ours.iter().zip(theirs.iter()).enumerate() {
-                assert!(
-                    (o - t).abs() <= 1e-9 * scale,
-                    "{preset} {what}[{}][{}] ({} / {}): {o} vs {t}",
-                    k / n,
-                    k % n,
-                    s.dofs[k / n],
-                    s.dofs[k % n]
-                );
-            }
-        }
-        let textbook = raildyn::vehicle::linear::LinearSystem {
-            dofs: s.dofs.clone(),
-            mass,
-            stiffness: stiff,
-            damping: damp,
-            creep_damping: creep_damp,
-            gyroscopic: vec![0.0; n * n],
-        };
-        let vc = |sys: &raildyn::vehicle::linear::LinearSystem| {
-            sys.critical_speed(1.0, 300.0, 80)
-                .unwrap()
-                .critical_speed_m_s
-                .unwrap()
-        };
-        let (ours, theirs) = (vc(&s), vc(&textbook));
+        let (ours, theirs) = the_textbook_s(preset, &s, [mass, stiff, damp, creep_damp]);
         println!("{preset}: Vc {ours:.4} m/s, the textbook's {theirs:.4} m/s");
-        assert!(
-            (ours / theirs - 1.0).abs() < 1e-9,
-            "{preset}: {ours} vs {theirs}"
-        );
     }
 }

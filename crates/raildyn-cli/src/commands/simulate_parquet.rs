@@ -55,7 +55,7 @@ pub fn parquet(h: &SystemHistory) -> anyhow::Result<Vec<u8>> {
                 _ if j - 3 < n_states => h.states[k][j - 3],
                 _ => {
                     let f = j - 3 - n_states;
-                    h.wheel_forces[k][f / fields].values()[f % fields]
+                    h.wheel_forces[k][f / fields].field(f % fields)
                 }
             };
             if v.is_finite() {

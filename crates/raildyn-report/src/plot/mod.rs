@@ -33,7 +33,9 @@ const BAND_OPACITY: f64 = 0.3;
 /// legend beside it, px.
 const MARGIN_RIGHT: u32 = 36;
 const BESIDE_GAP: f64 = 16.0;
-/// The largest share of the plot's height given to headroom for the legend.
+/// The largest share of the plot's height given to headroom for the legend: beyond it the
+/// curves would be pressed into less than half the plot, and the column beside is the better
+/// choice even where it takes more width.
 const MAX_HEADROOM: f64 = 0.45;
 const COLOURS: [RGBColor; 10] = [
     RGBColor(31, 119, 180),

@@ -308,8 +308,9 @@ impl VehicleSection {
         ) -> Result<(), String> {
             let mut table = toml::Table::try_from(&*item).map_err(|e| e.to_string())?;
             table.insert(field.to_string(), value);
-            *item = serde_path_to_error::deserialize(toml::Value::Table(table))
-                .map_err(|e| e.inner().message().to_string())?;
+            *item = toml::Value::Table(table)
+                .try_into()
+                .map_err(|e: toml::de::Error| e.message().to_string())?;
             Ok(())
         }
         let done = if let Some(b) = d.bodies.iter_mut().find(|b| b.name == name) {

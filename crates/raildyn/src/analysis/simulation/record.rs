@@ -9,8 +9,9 @@ use serde::Serialize;
 pub const PATCH_COLUMNS: usize = 3;
 
 /// A struct of `f64` fields whose names are its columns, in the order written: `FIELDS` names
-/// them, `values` reads them in that order, `NAN` is the record of a sample whose forces could
-/// not be evaluated.
+/// them, `values` reads them in that order, `field` reads one by its place (a columnar writer's
+/// read, without copying the record), `NAN` is the record of a sample whose forces could not be
+/// evaluated.
 macro_rules! record {
     ($(#[$m:meta])* pub struct $name:ident { $($(#[$fm:meta])* $f:ident),* $(,)? }) => {
         $(#[$m])*
@@ -28,6 +29,19 @@ macro_rules! record {
             /// The fields in the order of [`Self::FIELDS`].
             pub fn values(&self) -> [f64; [$(stringify!($f)),*].len()] {
                 [$(self.$f),*]
+            }
+
+            /// The field at place `i` of [`Self::FIELDS`] (NaN past the last).
+            pub fn field(&self, i: usize) -> f64 {
+                let mut k = 0;
+                $(
+                    if i == k {
+                        return self.$f;
+                    }
+                    k += 1;
+                )*
+                let _ = k;
+                f64::NAN
             }
         }
     };
@@ -195,5 +209,11 @@ mod tests {
         assert_eq!(at("right_patch3_contact_angle_rad"), -3.0);
         assert!(at("left_patch1_normal_n").is_nan());
         assert_eq!(s.patches(1)[1], patch(2.0));
+        for (i, x) in v.iter().enumerate() {
+            assert!(
+                s.field(i) == *x || (x.is_nan() && s.field(i).is_nan()),
+                "{i}"
+            );
+        }
     }
 }

@@ -2,7 +2,7 @@
 //! (the last parameter varies fastest). Each value is typed once, when the grid is parsed
 //! ([`Assignment`]): a case is a list of typed changes of the base config, no text.
 
-use crate::config::{Assignment, Target, Unit};
+use crate::config::{Assignment, Unit};
 
 /// One swept key with its values, as written and typed.
 #[derive(Debug, Clone, PartialEq)]
@@ -119,62 +119,32 @@ pub fn parse_parameter(spec: &str) -> Result<Parameter, ParameterError> {
         .split_once('=')
         .ok_or_else(|| bad("expected key=start:stop:step or key=v1,v2,…"))?;
     let key = key.trim();
-    if let Some(target) = Assignment::item(key) {
-        return item_parameter(spec, rhs, key, target);
-    }
-    if key.split('.').count() != 2 || key.split('.').any(str::is_empty) {
-        return Err(bad(
-            "the key must be section.key (track.curve_radius_m) or vehicle.<name>.<key> (vehicle.primary1.lateral_stiffness_n_m)",
-        ));
-    }
-    let (param, unit) = Assignment::resolve(key).map_err(|e| bad(&e.to_string()))?;
-    let typed = |v: &str| {
-        // A text key's value is its text (`60e1` is a rail, not 600).
-        let value = if param.is_text() {
-            toml::Value::String(v.trim().trim_matches('"').to_string())
-        } else {
-            Assignment::value_of(v)
-        };
-        Assignment::typed(param, key, unit, value).map_err(|e| bad(&e.to_string()))
-    };
-    let values = match range_of(spec, rhs)? {
-        Some((start, step, n)) => Values::Range {
-            start,
-            step,
-            n,
-            template: typed(&format!("{start:?}"))?,
-        },
+    // Each value typed for its key: a described vehicle's item key as `--set` reads it (checked
+    // against the item when a case applies it), a parameter against the parameter's type.
+    type Typed<'a> = Box<dyn Fn(&str) -> Result<Assignment, crate::config::ConfigError> + 'a>;
+    let typed: Typed = match Assignment::item(key) {
+        Some(target) => {
+            Box::new(move |v| Assignment::of_item(target.clone(), key, Assignment::value_of(v)))
+        }
         None => {
-            let text = parse_values(spec, rhs)?;
-            let assignments = text
-                .iter()
-                .map(|v| typed(v))
-                .collect::<Result<Vec<_>, _>>()?;
-            Values::List { text, assignments }
+            if key.split('.').count() != 2 || key.split('.').any(str::is_empty) {
+                return Err(bad(
+                    "the key must be section.key (track.curve_radius_m) or vehicle.<name>.<key> (vehicle.primary1.lateral_stiffness_n_m)",
+                ));
+            }
+            let (param, unit) = Assignment::resolve(key).map_err(|e| bad(&e.to_string()))?;
+            Box::new(move |v| {
+                // A text key's value is its text (`60e1` is a rail, not 600).
+                let value = if param.is_text() {
+                    toml::Value::String(v.trim().trim_matches('"').to_string())
+                } else {
+                    Assignment::value_of(v)
+                };
+                Assignment::typed(param, key, unit, value)
+            })
         }
     };
-    Ok(Parameter {
-        key: key.to_string(),
-        values,
-    })
-}
-
-/// The swept key `key` of a described vehicle's body, wheelset or element (`target`): its
-/// values typed as `--set` reads them, each checked against the item when a case applies it.
-fn item_parameter(
-    spec: &str,
-    rhs: &str,
-    key: &str,
-    target: Target,
-) -> Result<Parameter, ParameterError> {
-    let bad = |reason: &str| ParameterError {
-        spec: spec.to_string(),
-        reason: reason.to_string(),
-    };
-    let typed = |v: &str| {
-        Assignment::of_item(target.clone(), key, Assignment::value_of(v))
-            .map_err(|e| bad(&e.to_string()))
-    };
+    let typed = |v: &str| typed(v).map_err(|e| bad(&e.to_string()));
     let values = match range_of(spec, rhs)? {
         Some((start, step, n)) => Values::Range {
             start,
